@@ -1,0 +1,242 @@
+/* linear.c — the linear contact model (PFC's linear contact with slip).
+ *
+ * Normal force is total: Fn = Kn * overlap, with Kn the two materials' kn
+ * in series. Shear force is incremental: each step the stored force is
+ * rotated into the new contact plane, then dFs = -Ks * vt * dt is added,
+ * and the result is capped at mu * Fn (Coulomb slip; mu is the smaller of
+ * the two frictions). Optional viscous dashpots in parallel, given as
+ * fractions of critical damping: cn = 2 beta_n sqrt(m* Kn); the shear
+ * dashpot is off while sliding (as in PFC 4). A wall material without kn
+ * (or ks) is rigid: the contact takes the ball's value. */
+#include <hempdem-plugin.h>
+#include <math.h>
+#include <string.h>
+
+static const HdemHost *host;
+
+typedef struct {
+  double kn, ks;           /* N/m: overrides of the series stiffness, NAN = from materials */
+  double friction;         /* override of the friction coefficient, NAN = from materials */
+  double damping_normal;   /* override, fraction of critical, NAN = from materials */
+  double damping_shear;    /* override, NAN = from materials */
+} LinearParams;
+
+static const HdemParam linear_params[] = {
+  {"kn", HDEM_PARAM_DOUBLE, offsetof(LinearParams, kn), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
+   HDEM_PARAM_MIN_EXCLUSIVE, "contact normal stiffness (default: materials' kn in series)"},
+  {"ks", HDEM_PARAM_DOUBLE, offsetof(LinearParams, ks), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
+   HDEM_PARAM_MIN_EXCLUSIVE, "contact shear stiffness (default: materials' ks in series)"},
+  {"friction", HDEM_PARAM_DOUBLE, offsetof(LinearParams, friction), "1", HDEM_OPTIONAL, 0,
+   HUGE_VAL, 0, "friction coefficient (default: the smaller of the materials')"},
+  {"damping_normal", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_normal), "1",
+   HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+   "normal dashpot, fraction of critical (default: the materials' mean, else 0)"},
+  {"damping_shear", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_shear), "1",
+   HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+   "shear dashpot, fraction of critical (default: the materials' mean, else 0)"},
+  {NULL}};
+
+static const HdemHistoryField linear_history[] = {
+  {"fs_x", "N", 1}, {"fs_y", "N", 1}, {"fs_z", "N", 1}};
+
+/* Everything a contact of one material pair needs. */
+typedef struct {
+  double kn, ks;   /* N/m */
+  double mu;       /* friction coefficient */
+  double bn, bs;   /* dashpots, fractions of critical */
+} LinearPair;
+
+typedef struct {
+  LinearParams p;
+  LinearPair *pairs;
+  size_t n_pairs;
+} Linear;
+
+static void *
+linear_create(HdemSim *sim, const void *params)
+{
+  (void)sim;
+  Linear *self = host->alloc(sizeof *self);
+  memcpy(&self->p, params, sizeof self->p);
+  return self;
+}
+
+static void
+linear_destroy(void *data)
+{
+  Linear *self = data;
+  host->free(self->pairs);
+  host->free(self);
+}
+
+static double
+series(double a, double b)
+{
+  return a * b / (a + b);
+}
+
+/* A material value of a ball (required unless overridden) or of a wall
+ * (absent = rigid/neutral). */
+static int
+get(HdemSim *sim, int32_t mat, const char *key, int required, double *out)
+{
+  if (host->material_get(sim, mat, key, out)) return 1;
+  if (required)
+    host->error(sim,
+                "material '%s' has no %s, which the linear model needs: set materials.%s.%s "
+                "(or the contact's params.%s)",
+                host->material_name(sim, mat), key, host->material_name(sim, mat), key, key);
+  return 0;
+}
+
+/* Mean of the dashpot ratios the two materials give (0 if neither does). */
+static double
+mean_damping(HdemSim *sim, int32_t a, int32_t b, const char *key)
+{
+  double x = 0, y = 0;
+  int ha = host->material_get(sim, a, key, &x), hb = host->material_get(sim, b, key, &y);
+  return ha && hb ? 0.5 * (x + y) : ha ? x : hb ? y : 0.0;
+}
+
+static int
+linear_prepare(void *data, HdemSim *sim, size_t n_pairs, const HdemMaterialPair *pairs)
+{
+  Linear *self = data;
+  LinearPair *t = host->alloc(n_pairs * sizeof *t);
+  for (size_t k = 0; k < n_pairs; k++) {
+    int32_t a = pairs[k].a, b = pairs[k].b;
+    int wall = pairs[k].wall;
+    double kna, knb, ksa, ksb, mua = INFINITY, mub = INFINITY;
+    LinearPair *q = &t[k];
+    if (isnan(self->p.kn)) {
+      if (!get(sim, a, "kn", 1, &kna)) goto fail;
+      int hb = get(sim, b, "kn", !wall, &knb);
+      if (!hb && !wall) goto fail;
+      q->kn = hb ? series(kna, knb) : kna;
+    } else {
+      q->kn = self->p.kn;
+    }
+    if (isnan(self->p.ks)) {
+      if (!get(sim, a, "ks", 1, &ksa)) goto fail;
+      int hb = get(sim, b, "ks", !wall, &ksb);
+      if (!hb && !wall) goto fail;
+      q->ks = hb ? series(ksa, ksb) : ksa;
+    } else {
+      q->ks = self->p.ks;
+    }
+    if (isnan(self->p.friction)) {
+      host->material_get(sim, a, "friction", &mua);
+      host->material_get(sim, b, "friction", &mub);
+      q->mu = fmin(mua, mub);
+      if (isinf(q->mu)) q->mu = 0.0; /* neither material sets friction: frictionless */
+    } else {
+      q->mu = self->p.friction;
+    }
+    q->bn = isnan(self->p.damping_normal) ? mean_damping(sim, a, b, "damping_normal")
+                                          : self->p.damping_normal;
+    q->bs = isnan(self->p.damping_shear) ? mean_damping(sim, a, b, "damping_shear")
+                                         : self->p.damping_shear;
+  }
+  host->free(self->pairs);
+  self->pairs = t;
+  self->n_pairs = n_pairs;
+  return HDEM_OK;
+fail:
+  host->free(t);
+  return HDEM_ERROR;
+}
+
+/* Reduced mass; a wall or a fixed ball (INFINITY) leaves the other's mass. */
+static inline double
+reduced_mass(double mi, double mj)
+{
+  if (isinf(mi)) return isinf(mj) ? 0.0 : mj;
+  if (isinf(mj)) return mi;
+  return mi * mj / (mi + mj);
+}
+
+static void
+linear_compute(void *data, const HdemContactBatch *b)
+{
+  const Linear *self = data;
+  double *hx = b->history[0], *hy = b->history[1], *hz = b->history[2];
+  for (size_t c = 0; c < b->n; c++) {
+    const LinearPair *q = &self->pairs[b->pair[c]];
+    double nx = b->nx[c], ny = b->ny[c], nz = b->nz[c];
+    double fn = q->kn * b->overlap[c];
+    double vx = b->vx[c], vy = b->vy[c], vz = b->vz[c];
+    double vn = vx * nx + vy * ny + vz * nz;
+    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+
+    /* rotate the stored shear force into the current tangent plane */
+    double sx = hx[c], sy = hy[c], sz = hz[c];
+    double old2 = sx * sx + sy * sy + sz * sz;
+    double sn = sx * nx + sy * ny + sz * nz;
+    sx -= sn * nx, sy -= sn * ny, sz -= sn * nz;
+    double new2 = sx * sx + sy * sy + sz * sz;
+    if (new2 > 0.0) {
+      double r = sqrt(old2 / new2);
+      sx *= r, sy *= r, sz *= r;
+    }
+    double dt = b->dt;
+    sx -= q->ks * tx * dt, sy -= q->ks * ty * dt, sz -= q->ks * tz * dt;
+
+    double m = reduced_mass(b->mass_i[c], b->mass_j[c]);
+    double cn = 2.0 * q->bn * sqrt(m * q->kn), cs = 2.0 * q->bs * sqrt(m * q->ks);
+    double lost = cn * vn * vn * dt;
+    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
+    double dx = 0, dy = 0, dz = 0; /* shear dashpot force */
+    if (s2 > cap * cap) {
+      double s = sqrt(s2), r = cap / s;
+      lost += cap * (s - cap) / q->ks; /* work of the slip increment */
+      sx *= r, sy *= r, sz *= r;
+    } else {
+      dx = -cs * tx, dy = -cs * ty, dz = -cs * tz;
+      lost += cs * (tx * tx + ty * ty + tz * tz) * dt;
+    }
+    hx[c] = sx, hy[c] = sy, hz[c] = sz;
+    double fnt = fn + cn * vn; /* total normal force pushing i away from j */
+    b->fx[c] = -fnt * nx + sx + dx;
+    b->fy[c] = -fnt * ny + sy + dy;
+    b->fz[c] = -fnt * nz + sz + dz;
+    b->dissipation[c] = lost;
+    if (b->energy) b->energy[c] = 0.5 * (fn * fn / q->kn + (sx * sx + sy * sy + sz * sz) / q->ks);
+  }
+}
+
+static void
+linear_stiffness(void *data, const HdemContactBatch *b, double *kn, double *ks, double *kr)
+{
+  const Linear *self = data;
+  for (size_t c = 0; c < b->n; c++) {
+    const LinearPair *q = &self->pairs[b->pair[c]];
+    kn[c] = fmax(q->kn, q->ks);
+    ks[c] = q->ks;
+    kr[c] = 0.0;
+  }
+}
+
+static const HdemContactModelClass linear_class = {
+  .struct_size = sizeof(HdemContactModelClass),
+  .name = "linear",
+  .description = "linear springs in series, total normal force, incremental shear with Coulomb "
+                 "slip, optional dashpots (PFC's linear contact)",
+  .params = linear_params,
+  .params_size = sizeof(LinearParams),
+  .history = linear_history,
+  .n_history = 3,
+  .create = linear_create,
+  .prepare = linear_prepare,
+  .compute = linear_compute,
+  .stiffness = linear_stiffness,
+  .destroy = linear_destroy,
+};
+
+static int
+linear_init(const HdemHost *h, HdemRegistrar *reg)
+{
+  host = h;
+  return h->register_contact_model(reg, &linear_class);
+}
+
+HDEM_PLUGIN_DEFINE("linear", "0.1.0", "linear contact model", linear_init)

@@ -1,0 +1,1 @@
+shared_module('linear', 'linear.c', kwargs : plugin_kwargs, dependencies : m)

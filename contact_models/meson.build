@@ -1,0 +1,3 @@
+foreach model : contact_model_names
+  subdir(model)
+endforeach

@@ -1,0 +1,38 @@
+/* balls.h — the ball store: structure of arrays, one array per field. */
+#pragma once
+
+#include <glib.h>
+#include <stdint.h>
+
+G_BEGIN_DECLS
+
+typedef struct {
+  gint64 n;              /* balls in use */
+  gint64 cap;            /* allocated length of every array */
+  gint64 next_id;        /* id given to the next ball added */
+  int64_t *id;           /* stable id, never reused within a run */
+  double (*x)[3];        /* position (m) */
+  double (*v)[3];        /* velocity (m/s) */
+  double (*w)[3];        /* angular velocity (rad/s) */
+  double (*f)[3];        /* force of the last evaluation: contacts, bonds, gravity (N) */
+  double (*t)[3];        /* moment of the last evaluation (N m) */
+  double *radius;        /* m */
+  double *mass;          /* kg */
+  double *inertia;       /* moment of inertia about the centre (kg m^2) */
+  int32_t *material;     /* index into the material table */
+  int64_t *cluster;      /* cluster id, -1 for a free ball */
+  uint32_t *flags;       /* HDEM_BALL_* */
+  gboolean *doomed;      /* marked by ball_remove, swept at the end of the step */
+  gint64 n_doomed;       /* balls marked for removal */
+} HdemBalls;
+
+void hdem_balls_init(HdemBalls *b);
+void hdem_balls_clear(HdemBalls *b);
+/* Appends a ball with zero velocity and the given geometry; returns its index. */
+gint64 hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass,
+                         int32_t material);
+/* Removes the balls marked doomed, keeping the order of the others. Writes
+ * old->new index (or -1) into `map` (length = old n) if not NULL. */
+void hdem_balls_sweep(HdemBalls *b, gint64 *map);
+
+G_END_DECLS

@@ -1,0 +1,501 @@
+/* forces.c — the force phase: contact geometry, batched model calls, and
+ * the per-ball gather in a fixed order (DESIGN 4, "Forces").
+ *
+ * Every neighbour-list entry gets its result written to its own slot
+ * (pair_f / wall_f); each ball then sums its slots in list order. The sum
+ * therefore never depends on how entries were split into batches or
+ * threads. */
+#include "sim.h"
+
+#include "geometry.h"
+
+#include <math.h>
+#include <string.h>
+
+/* number of double arrays in a batch buffer besides history */
+enum { BATCH_ARRAYS = 25 };
+
+HdemBatchBuf *
+hdem_batch_new(const HdemModel *m)
+{
+  HdemBatchBuf *bb = g_new0(HdemBatchBuf, 1);
+  bb->n_hist = m->cls->n_history;
+  bb->store = g_new0(double, (gsize)(BATCH_ARRAYS + bb->n_hist) * HDEM_BATCH);
+  double *s = bb->store;
+#define NEXT (s += HDEM_BATCH, s - HDEM_BATCH)
+  HdemContactBatch *b = &bb->b;
+  b->struct_size = sizeof *b;
+  b->nx = NEXT, b->ny = NEXT, b->nz = NEXT, b->overlap = NEXT;
+  b->vx = NEXT, b->vy = NEXT, b->vz = NEXT;
+  b->wx = NEXT, b->wy = NEXT, b->wz = NEXT;
+  b->ri = NEXT, b->rj = NEXT, b->mass_i = NEXT, b->mass_j = NEXT;
+  b->fx = NEXT, b->fy = NEXT, b->fz = NEXT;
+  b->mix = NEXT, b->miy = NEXT, b->miz = NEXT;
+  b->mjx = NEXT, b->mjy = NEXT, b->mjz = NEXT;
+  b->energy = NEXT;
+  b->dissipation = NEXT;
+  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f] = NEXT;
+#undef NEXT
+  b->pair = bb->pair;
+  b->status = bb->status;
+  b->history = bb->hist_cols;
+  return bb;
+}
+
+void
+hdem_batch_free(HdemBatchBuf *bb)
+{
+  if (!bb) return;
+  g_free(bb->store);
+  g_free(bb);
+}
+
+
+/* Per-evaluation sums, kept in a fixed order. */
+typedef struct {
+  double energy;      /* J stored in contacts */
+  double dissipation; /* J dissipated this step */
+  gint64 contacts;
+  double max_ratio;   /* overlap / smaller radius */
+  gint64 over;        /* contacts above the warning ratio */
+  gboolean unmodelled; /* a touching pair with no model */
+  int32_t unmodelled_a, unmodelled_b;
+} ForceSums;
+
+/* What a pass over the contacts does: evaluate forces, or only collect the
+ * stiffness of every contact per ball for the time-step estimate. */
+typedef struct {
+  gboolean stiffness; /* FALSE: forces */
+  double *K;          /* per ball: sum of translational stiffness (N/m) */
+  double *Kr;         /* per ball: sum of rotational stiffness (N m/rad) */
+} Pass;
+
+static void
+stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const HdemPairList *list, gboolean wall,
+                const Pass *pass)
+{
+  HdemContactBatch *b = &bb->b;
+  m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
+  for (gsize c = 0; c < b->n; c++) {
+    gint64 k = bb->entry[c];
+    gint64 i = list->i[k];
+    double kn = b->fx[c], ks = b->fy[c], kr = b->fz[c];
+    pass->K[i] += kn;
+    pass->Kr[i] += ks * bb->li[c] * bb->li[c] + kr;
+    if (!wall) {
+      gint64 j = list->j[k];
+      pass->K[j] += kn;
+      pass->Kr[j] += ks * bb->lj[c] * bb->lj[c] + kr;
+    }
+  }
+  b->n = 0;
+}
+
+/* Calls the model on a full batch and moves the results into their slots. */
+static void
+batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *list, double *slots,
+            gboolean wall, ForceSums *sums, const Pass *pass)
+{
+  HdemContactBatch *b = &bb->b;
+  gsize n = b->n;
+  if (n == 0) return;
+  if (pass->stiffness) {
+    stiffness_flush(m, bb, list, wall, pass);
+    return;
+  }
+  gboolean moments = (m->cls->flags & HDEM_MODEL_MOMENTS) != 0;
+  double *mix = b->mix, *miy = b->miy, *miz = b->miz, *mjx = b->mjx, *mjy = b->mjy,
+         *mjz = b->mjz, *energy = b->energy;
+  if (!moments) b->mix = b->miy = b->miz = b->mjx = b->mjy = b->mjz = NULL;
+  if (!sim->want_energy) b->energy = NULL;
+  memset(bb->status, 0, sizeof(int32_t) * n);
+  b->dt = sim->dt;
+  b->time = sim->time;
+  m->cls->compute(m->self, b);
+  b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;
+  b->energy = energy;
+
+  for (gsize c = 0; c < n; c++) {
+    gint64 k = bb->entry[c];
+    for (guint f = 0; f < bb->n_hist; f++) list->hist[(gsize)f * list->cap + k] = bb->hist_cols[f][c];
+    double F[3] = {b->fx[c], b->fy[c], b->fz[c]};
+    double nrm[3] = {b->nx[c], b->ny[c], b->nz[c]};
+    /* n x F: the moment of F about ball i per unit lever arm */
+    double nxF[3] = {nrm[1] * F[2] - nrm[2] * F[1], nrm[2] * F[0] - nrm[0] * F[2],
+                     nrm[0] * F[1] - nrm[1] * F[0]};
+    double *s = slots + 9 * k;
+    double li = bb->li[c], lj = bb->lj[c];
+    s[0] = F[0], s[1] = F[1], s[2] = F[2];
+    s[3] = li * nxF[0], s[4] = li * nxF[1], s[5] = li * nxF[2];
+    if (!wall) {
+      /* moment on j: (xc - xj) x (-F) = (-lj n) x (-F) = lj n x F */
+      s[6] = lj * nxF[0], s[7] = lj * nxF[1], s[8] = lj * nxF[2];
+    } else {
+      /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) + s[6..8];
+       * wall_loads() adds the first term */
+      s[6] = -s[3], s[7] = -s[4], s[8] = -s[5];
+    }
+    if (moments) {
+      s[3] += mix[c], s[4] += miy[c], s[5] += miz[c];
+      s[6] += mjx[c], s[7] += mjy[c], s[8] += mjz[c];
+    }
+    if (sim->want_energy) sums->energy += energy[c];
+    sums->dissipation += b->dissipation[c];
+  }
+  b->n = 0;
+}
+
+/* The flip flags of the model acting between balls i and j. */
+static const gboolean *
+pair_flip(void *data, gint64 i, gint64 j)
+{
+  HdemSim *sim = data;
+  gsize n = sim->materials.n;
+  gint16 m = sim->ball_model[(gsize)sim->balls.material[i] * n + (gsize)sim->balls.material[j]];
+  return m >= 0 ? ((const HdemModel *)g_ptr_array_index(sim->models, m))->flip : NULL;
+}
+
+/* Rebuilds the neighbour lists when the skin is used up. */
+static gboolean
+neighbor_update(HdemSim *sim)
+{
+  if (!hdem_neighbor_needs_rebuild(&sim->nb, &sim->balls, &sim->walls)) return FALSE;
+  hdem_neighbor_build(&sim->nb, &sim->balls, &sim->walls, sim->remap, pair_flip, sim);
+  g_clear_pointer(&sim->remap, g_free);
+  return TRUE;
+}
+
+static void
+ensure_slots(double **slots, gint64 *cap, gint64 need)
+{
+  if (need <= *cap) return;
+  *cap = MAX(need, *cap * 2);
+  *slots = g_renew(double, *slots, 9 * (gsize)*cap);
+}
+
+static void
+note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
+{
+  double ratio = overlap / rmin;
+  sums->contacts++;
+  if (ratio > sums->max_ratio) sums->max_ratio = ratio;
+  if (ratio > sim->max_overlap_warn) sums->over++;
+}
+
+/* Ball-ball entries. */
+static void
+pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+{
+  HdemBalls *B = &sim->balls;
+  HdemPairList *L = &sim->nb.pairs;
+  gint32 nmat = (gint32)sim->materials.n;
+  for (gint64 k = 0; k < L->n; k++) {
+    gint64 i = L->i[k], j = L->j[k];
+    double dx = B->x[j][0] - B->x[i][0];
+    double dy = B->x[j][1] - B->x[i][1];
+    double dz = B->x[j][2] - B->x[i][2];
+    double ri = B->radius[i], rj = B->radius[j];
+    double d2 = dx * dx + dy * dy + dz * dz;
+    double rs = ri + rj;
+    if (d2 >= rs * rs) {
+      if (L->touching[k] && !pass->stiffness) {
+        L->touching[k] = 0;
+        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)f * L->cap + k] = 0.0;
+      }
+      continue;
+    }
+    gint32 mi = B->material[i], mj = B->material[j];
+    gint16 model = sim->ball_model[mi * nmat + mj];
+    if (model < 0) {
+      sums->unmodelled = TRUE;
+      sums->unmodelled_a = mi;
+      sums->unmodelled_b = mj;
+      continue;
+    }
+    if (!pass->stiffness) L->touching[k] = 1;
+    double d = sqrt(d2);
+    double inv = d > 0.0 ? 1.0 / d : 0.0;
+    double n[3] = {dx * inv, dy * inv, dz * inv};
+    if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
+    double overlap = rs - d;
+    double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+    const double *wi = B->w[i], *wj = B->w[j];
+    /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
+    double wsx = li * wi[0] + lj * wj[0], wsy = li * wi[1] + lj * wj[1], wsz = li * wi[2] + lj * wj[2];
+    HdemBatchBuf *bb = sim->batch[model];
+    HdemContactBatch *b = &bb->b;
+    gsize c = b->n++;
+    bb->entry[c] = k;
+    bb->li[c] = li;
+    bb->lj[c] = lj;
+    bb->pair[c] = sim->ball_pair[mi * nmat + mj];
+    ((double *)b->nx)[c] = n[0];
+    ((double *)b->ny)[c] = n[1];
+    ((double *)b->nz)[c] = n[2];
+    ((double *)b->overlap)[c] = overlap;
+    ((double *)b->vx)[c] = B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1];
+    ((double *)b->vy)[c] = B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2];
+    ((double *)b->vz)[c] = B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0];
+    ((double *)b->wx)[c] = wi[0] - wj[0];
+    ((double *)b->wy)[c] = wi[1] - wj[1];
+    ((double *)b->wz)[c] = wi[2] - wj[2];
+    ((double *)b->ri)[c] = ri;
+    ((double *)b->rj)[c] = rj;
+    ((double *)b->mass_i)[c] = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
+    ((double *)b->mass_j)[c] = (B->flags[j] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[j];
+    for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = L->hist[(gsize)f * L->cap + k];
+    if (!pass->stiffness) note_overlap(sim, sums, overlap, MIN(ri, rj));
+    if (b->n == HDEM_BATCH)
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->pair_f, FALSE, sums,
+                  pass);
+  }
+  for (guint m = 0; m < sim->n_contact_models; m++)
+    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], L, sim->pair_f, FALSE, sums,
+                pass);
+}
+
+/* Ball-wall entries. */
+static void
+walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+{
+  HdemBalls *B = &sim->balls;
+  HdemPairList *L = &sim->nb.walls;
+  HdemWalls *W = &sim->walls;
+  gint32 nmat = (gint32)sim->materials.n;
+  const int32_t *prim_body = (const int32_t *)W->prim_body->data;
+  for (gint64 k = 0; k < L->n; k++) {
+    gint64 i = L->i[k];
+    gint32 p = L->j[k];
+    const HdemPrimitive *prim = &g_array_index(W->prims, HdemPrimitive, p);
+    double ri = B->radius[i];
+    double dist, n[3];
+    gboolean hit = hdem_primitive_query(prim, B->x[i], ri, 0.0, &dist, n);
+    if (!hit || dist >= ri) {
+      if (L->touching[k] && !pass->stiffness) {
+        L->touching[k] = 0;
+        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)f * L->cap + k] = 0.0;
+      }
+      continue;
+    }
+    const HdemWall *body = hdem_walls_body(W, prim_body[p]);
+    gint32 mi = B->material[i], mw = body->material;
+    gint16 model = mw >= 0 ? sim->wall_model[mi * nmat + mw] : -1;
+    if (model < 0) {
+      sums->unmodelled = TRUE;
+      sums->unmodelled_a = mi;
+      sums->unmodelled_b = mw;
+      continue;
+    }
+    if (!pass->stiffness) L->touching[k] = 1;
+    double overlap = ri - dist;
+    double li = ri - 0.5 * overlap;
+    double xc[3], vw[3];
+    for (int a = 0; a < 3; a++) xc[a] = B->x[i][a] + li * n[a];
+    hdem_walls_point_velocity(body, xc, vw);
+    const double *wi = B->w[i];
+    HdemBatchBuf *bb = sim->batch[model];
+    HdemContactBatch *b = &bb->b;
+    gsize c = b->n++;
+    bb->entry[c] = k;
+    bb->li[c] = li;
+    bb->lj[c] = 0.0;
+    bb->pair[c] = sim->wall_pair[mi * nmat + mw];
+    ((double *)b->nx)[c] = n[0];
+    ((double *)b->ny)[c] = n[1];
+    ((double *)b->nz)[c] = n[2];
+    ((double *)b->overlap)[c] = overlap;
+    ((double *)b->vx)[c] = B->v[i][0] - vw[0] + li * (wi[1] * n[2] - wi[2] * n[1]);
+    ((double *)b->vy)[c] = B->v[i][1] - vw[1] + li * (wi[2] * n[0] - wi[0] * n[2]);
+    ((double *)b->vz)[c] = B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0]);
+    ((double *)b->wx)[c] = wi[0] - body->w[0];
+    ((double *)b->wy)[c] = wi[1] - body->w[1];
+    ((double *)b->wz)[c] = wi[2] - body->w[2];
+    ((double *)b->ri)[c] = ri;
+    ((double *)b->rj)[c] = 0.0;
+    ((double *)b->mass_i)[c] = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
+    ((double *)b->mass_j)[c] = INFINITY;
+    for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = L->hist[(gsize)f * L->cap + k];
+    if (!pass->stiffness) note_overlap(sim, sums, overlap, ri);
+    if (b->n == HDEM_BATCH)
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->wall_f, TRUE, sums,
+                  pass);
+  }
+  for (guint m = 0; m < sim->n_contact_models; m++)
+    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], L, sim->wall_f, TRUE, sums,
+                pass);
+}
+
+/* Loads on the wall bodies: serial, in entry order. */
+static void
+wall_loads(HdemSim *sim)
+{
+  HdemBalls *B = &sim->balls;
+  HdemPairList *L = &sim->nb.walls;
+  HdemWalls *W = &sim->walls;
+  const int32_t *prim_body = (const int32_t *)W->prim_body->data;
+  for (guint b = 0; b < W->bodies->len; b++) {
+    HdemWall *body = hdem_walls_body(W, (gint32)b);
+    memset(body->force, 0, sizeof body->force);
+    memset(body->torque, 0, sizeof body->torque);
+  }
+  for (gint64 k = 0; k < L->n; k++) {
+    if (!L->touching[k]) continue;
+    gint64 i = L->i[k];
+    HdemWall *body = hdem_walls_body(W, prim_body[L->j[k]]);
+    const double *s = sim->wall_f + 9 * k;
+    double r[3];
+    for (int a = 0; a < 3; a++) r[a] = B->x[i][a] - (body->pivot0[a] + body->d[a]);
+    double Fw[3] = {-s[0], -s[1], -s[2]};
+    body->force[0] += Fw[0];
+    body->force[1] += Fw[1];
+    body->force[2] += Fw[2];
+    body->torque[0] += r[1] * Fw[2] - r[2] * Fw[1] + s[6];
+    body->torque[1] += r[2] * Fw[0] - r[0] * Fw[2] + s[7];
+    body->torque[2] += r[0] * Fw[1] - r[1] * Fw[0] + s[8];
+  }
+  for (guint b = 0; b < W->bodies->len; b++) {
+    HdemWall *body = hdem_walls_body(W, (gint32)b);
+    body->power = -(body->force[0] * body->v[0] + body->force[1] * body->v[1] +
+                    body->force[2] * body->v[2] + body->torque[0] * body->w[0] +
+                    body->torque[1] * body->w[1] + body->torque[2] * body->w[2]);
+  }
+}
+
+/* Sums every ball's slots in list order, adds gravity. */
+static void
+gather(HdemSim *sim)
+{
+  HdemBalls *B = &sim->balls;
+  const HdemPairList *P = &sim->nb.pairs, *L = &sim->nb.walls;
+  const double *pf = sim->pair_f, *wf = sim->wall_f;
+  for (gint64 i = 0; i < B->n; i++) {
+    double m = B->mass[i];
+    double f0 = m * sim->gravity[0], f1 = m * sim->gravity[1], f2 = m * sim->gravity[2];
+    double t0 = 0.0, t1 = 0.0, t2 = 0.0;
+    for (gint64 k = P->start[i]; k < P->start[i + 1]; k++) {
+      if (!P->touching[k]) continue;
+      const double *s = pf + 9 * k;
+      f0 += s[0], f1 += s[1], f2 += s[2];
+      t0 += s[3], t1 += s[4], t2 += s[5];
+    }
+    for (gint64 c = P->cstart[i]; c < P->cstart[i + 1]; c++) {
+      gint64 k = P->col[c];
+      if (!P->touching[k]) continue;
+      const double *s = pf + 9 * k;
+      f0 -= s[0], f1 -= s[1], f2 -= s[2];
+      t0 += s[6], t1 += s[7], t2 += s[8];
+    }
+    for (gint64 k = L->start[i]; k < L->start[i + 1]; k++) {
+      if (!L->touching[k]) continue;
+      const double *s = wf + 9 * k;
+      f0 += s[0], f1 += s[1], f2 += s[2];
+      t0 += s[3], t1 += s[4], t2 += s[5];
+    }
+    B->f[i][0] = f0, B->f[i][1] = f1, B->f[i][2] = f2;
+    B->t[i][0] = t0, B->t[i][1] = t1, B->t[i][2] = t2;
+  }
+}
+
+gboolean
+hdem_sim_forces(HdemSim *sim, GError **error)
+{
+  if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return FALSE;
+  if (neighbor_update(sim) && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
+    sim->dt_stale = TRUE;
+  ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
+  ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
+
+  ForceSums sums = {0};
+  const Pass pass = {FALSE, NULL, NULL};
+  pairs_phase(sim, &sums, &pass);
+  walls_phase(sim, &sums, &pass);
+  gather(sim);
+  wall_loads(sim);
+
+  sim->contacts = sums.contacts;
+  sim->max_overlap_ratio = sums.max_ratio;
+  if (sums.max_ratio > sim->worst_overlap_ratio) {
+    sim->worst_overlap_ratio = sums.max_ratio;
+    sim->worst_overlap_time = sim->time;
+  }
+  sim->overlap_warnings += sums.over;
+  sim->e_contact_dissipation += sums.dissipation;
+  if (sim->want_energy) sim->e_strain = sums.energy;
+  if (sums.unmodelled && !sim->warned_unmodelled) {
+    sim->warned_unmodelled = TRUE;
+    const HdemMaterials *M = &sim->materials;
+    hdem_sim_warn(sim, "materials '%s' and '%s' touched at t=%g s but no `contacts:` entry covers "
+                  "that pair: they pass through each other",
+                  sums.unmodelled_a >= 0 ? M->names[sums.unmodelled_a] : "?",
+                  sums.unmodelled_b >= 0 ? M->names[sums.unmodelled_b] : "(wall without material)",
+                  sim->time);
+  }
+  return TRUE;
+}
+
+/* Probe stiffness of a ball that touches nothing yet: a contact at zero
+ * overlap with a twin of itself and with each wall material it may meet
+ * (see HdemContactModelClass.stiffness); the stiffest counts. */
+static void
+probe_one(HdemSim *sim, gint64 i, gint16 model, gint32 pair, gboolean wall, double *K, double *Kr)
+{
+  HdemBalls *B = &sim->balls;
+  const HdemModel *m = g_ptr_array_index(sim->models, model);
+  HdemBatchBuf *bb = sim->batch[model];
+  HdemContactBatch *b = &bb->b;
+  double r = B->radius[i];
+  ((double *)b->nx)[0] = 0, ((double *)b->ny)[0] = 0, ((double *)b->nz)[0] = 1;
+  ((double *)b->overlap)[0] = 0;
+  ((double *)b->vx)[0] = ((double *)b->vy)[0] = ((double *)b->vz)[0] = 0;
+  ((double *)b->wx)[0] = ((double *)b->wy)[0] = ((double *)b->wz)[0] = 0;
+  ((double *)b->ri)[0] = r;
+  ((double *)b->rj)[0] = wall ? 0.0 : r;
+  ((double *)b->mass_i)[0] = B->mass[i];
+  ((double *)b->mass_j)[0] = wall ? INFINITY : B->mass[i];
+  bb->pair[0] = pair;
+  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][0] = 0;
+  b->n = 1;
+  m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
+  b->n = 0;
+  *K = MAX(*K, b->fx[0]);
+  *Kr = MAX(*Kr, b->fy[0] * r * r + b->fz[0]);
+}
+
+static void
+probe(HdemSim *sim, gint64 i, double *K, double *Kr)
+{
+  gsize nmat = sim->materials.n;
+  gint32 mi = sim->balls.material[i];
+  gsize self = (gsize)mi * nmat + (gsize)mi;
+  if (sim->ball_model[self] >= 0) probe_one(sim, i, sim->ball_model[self], sim->ball_pair[self], FALSE, K, Kr);
+  for (gsize w = 0; w < nmat; w++) {
+    gsize k = (gsize)mi * nmat + w;
+    if (sim->wall_material[w] && sim->wall_model[k] >= 0)
+      probe_one(sim, i, sim->wall_model[k], sim->wall_pair[k], TRUE, K, Kr);
+  }
+}
+
+double
+hdem_sim_critical_timestep(HdemSim *sim, GError **error)
+{
+  if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return -1.0;
+  neighbor_update(sim);
+  HdemBalls *B = &sim->balls;
+  Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
+  ForceSums sums = {0};
+  pairs_phase(sim, &sums, &pass);
+  walls_phase(sim, &sums, &pass);
+  double dt = HUGE_VAL;
+  for (gint64 i = 0; i < B->n; i++) {
+    if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) continue;
+    double K = pass.K[i], Kr = pass.Kr[i], pk = 0, pkr = 0;
+    probe(sim, i, &pk, &pkr);
+    K = MAX(K, pk);
+    Kr = MAX(Kr, pkr);
+    if (K > 0) dt = MIN(dt, sqrt(B->mass[i] / K));
+    if (Kr > 0 && !(B->flags[i] & HDEM_BALL_FIX_SPIN)) dt = MIN(dt, sqrt(B->inertia[i] / Kr));
+  }
+  g_free(pass.K);
+  g_free(pass.Kr);
+  return dt;
+}

@@ -1,0 +1,235 @@
+/* generate.c — random non-overlapping placement of balls in a region, and
+ * the count for a target porosity (PFC's radius expansion). */
+#include "sim.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Solid fraction at which random sequential placement still succeeds
+ * quickly; denser targets are placed smaller and grown by the caller. */
+#define PLACEABLE_FRACTION 0.25
+
+typedef struct {
+  double x[3], r; /* centre and radius (m) */
+} Sphere;
+
+typedef struct {
+  double lo[3], h;   /* grid origin and cell size (m) */
+  gint64 dims[3];
+  gint64 *head;      /* first ball of each cell, -1 = empty */
+  GArray *next;      /* gint64 per entry */
+  GArray *pos;       /* Sphere per entry */
+} Grid;
+
+static gint64
+grid_cell(const Grid *g, const double x[3], gint64 c[3])
+{
+  for (int k = 0; k < 3; k++) c[k] = CLAMP((gint64)floor((x[k] - g->lo[k]) / g->h), 0, g->dims[k] - 1);
+  return (c[2] * g->dims[1] + c[1]) * g->dims[0] + c[0];
+}
+
+static void
+grid_add(Grid *g, const double x[3], double r)
+{
+  gint64 c[3];
+  gint64 cell = grid_cell(g, x, c);
+  gint64 e = g->pos->len;
+  Sphere p = {{x[0], x[1], x[2]}, r};
+  g_array_append_val(g->pos, p);
+  g_array_append_val(g->next, g->head[cell]);
+  g->head[cell] = e;
+}
+
+static gboolean
+grid_free_at(const Grid *g, const double x[3], double r)
+{
+  gint64 c[3];
+  grid_cell(g, x, c);
+  for (gint64 z = MAX(c[2] - 1, 0); z <= MIN(c[2] + 1, g->dims[2] - 1); z++)
+    for (gint64 y = MAX(c[1] - 1, 0); y <= MIN(c[1] + 1, g->dims[1] - 1); y++)
+      for (gint64 xx = MAX(c[0] - 1, 0); xx <= MIN(c[0] + 1, g->dims[0] - 1); xx++)
+        for (gint64 e = g->head[(z * g->dims[1] + y) * g->dims[0] + xx]; e >= 0;
+             e = g_array_index(g->next, gint64, e)) {
+          const Sphere *p = &g_array_index(g->pos, Sphere, e);
+          double d2 = 0;
+          for (int k = 0; k < 3; k++) d2 += (p->x[k] - x[k]) * (p->x[k] - x[k]);
+          double s = p->r + r;
+          if (d2 < s * s) return FALSE;
+        }
+  return TRUE;
+}
+
+static double
+region_volume(const HdemRegion *R)
+{
+  if (R->type == HDEM_REGION_BOX)
+    return (R->hi[0] - R->lo[0]) * (R->hi[1] - R->lo[1]) * (R->hi[2] - R->lo[2]);
+  return G_PI * R->radius * R->radius * R->height;
+}
+
+static void
+basis(const double a[3], double e1[3], double e2[3])
+{
+  double t[3] = {1, 0, 0};
+  if (fabs(a[0]) > 0.9) t[0] = 0, t[1] = 1;
+  e1[0] = a[1] * t[2] - a[2] * t[1];
+  e1[1] = a[2] * t[0] - a[0] * t[2];
+  e1[2] = a[0] * t[1] - a[1] * t[0];
+  double n = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (int k = 0; k < 3; k++) e1[k] /= n;
+  e2[0] = a[1] * e1[2] - a[2] * e1[1];
+  e2[1] = a[2] * e1[0] - a[0] * e1[2];
+  e2[2] = a[0] * e1[1] - a[1] * e1[0];
+}
+
+/* A uniform random centre for a ball of radius r fully inside the region;
+ * FALSE when the region is too small for it. */
+static gboolean
+sample(HdemSim *sim, const HdemRegion *R, double r, double x[3])
+{
+  if (R->type == HDEM_REGION_BOX) {
+    for (int k = 0; k < 3; k++) {
+      double lo = R->lo[k] + r, hi = R->hi[k] - r;
+      if (hi < lo) return FALSE;
+      x[k] = lo + (hi - lo) * hdem_rng_uniform(&sim->rng);
+    }
+    return TRUE;
+  }
+  double rr = R->radius - r, hh = R->height - 2 * r;
+  if (rr < 0 || hh < 0) return FALSE;
+  double e1[3], e2[3];
+  basis(R->axis, e1, e2);
+  double rho = rr * sqrt(hdem_rng_uniform(&sim->rng));
+  double th = 2 * G_PI * hdem_rng_uniform(&sim->rng);
+  double z = r + hh * hdem_rng_uniform(&sim->rng);
+  for (int k = 0; k < 3; k++)
+    x[k] = R->base[k] + rho * (cos(th) * e1[k] + sin(th) * e2[k]) + z * R->axis[k];
+  return TRUE;
+}
+
+static void
+region_bounds(const HdemRegion *R, double lo[3], double hi[3])
+{
+  if (R->type == HDEM_REGION_BOX) {
+    memcpy(lo, R->lo, 3 * sizeof(double));
+    memcpy(hi, R->hi, 3 * sizeof(double));
+    return;
+  }
+  for (int k = 0; k < 3; k++) {
+    double top = R->base[k] + R->height * R->axis[k];
+    double spread = R->radius * sqrt(MAX(0.0, 1 - R->axis[k] * R->axis[k]));
+    lo[k] = MIN(R->base[k], top) - spread;
+    hi[k] = MAX(R->base[k], top) + spread;
+  }
+}
+
+gboolean
+hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
+{
+  HdemRegion *R = &g->region;
+  if (R->type == HDEM_REGION_CYLINDER) {
+    double n = sqrt(R->axis[0] * R->axis[0] + R->axis[1] * R->axis[1] + R->axis[2] * R->axis[2]);
+    if (!(n > 0)) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "region axis is zero");
+      return FALSE;
+    }
+    for (int k = 0; k < 3; k++) R->axis[k] /= n;
+  }
+  double rmin = g->radius_min, rmax = g->radius_max > 0 ? g->radius_max : g->radius_min;
+  double volume = region_volume(R);
+  if (!(rmin > 0) || rmax < rmin || !(volume > 0)) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "generate: needs 0 < radius_min <= radius_max and a region of positive volume");
+    return FALSE;
+  }
+  /* mean ball volume of radii uniform in [rmin, rmax] */
+  double mean_r3 = rmax > rmin ? (pow(rmax, 4) - pow(rmin, 4)) / (4 * (rmax - rmin)) : pow(rmin, 3);
+  double ball_volume = 4.0 / 3.0 * G_PI * mean_r3;
+  gint64 count = g->count;
+  double factor = 1.0;
+  if (count <= 0) {
+    if (!(g->porosity > 0 && g->porosity < 1)) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "generate: give a count or a porosity in (0, 1)");
+      return FALSE;
+    }
+    count = (gint64)llround((1 - g->porosity) * volume / ball_volume);
+    double solid = (1 - g->porosity);
+    if (solid > PLACEABLE_FRACTION) factor = cbrt(solid / PLACEABLE_FRACTION);
+  }
+  if (count > 100000000) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "generate: %" G_GINT64_FORMAT " balls is more than this build places (1e8)", count);
+    return FALSE;
+  }
+  double solid = count * ball_volume / volume / (factor * factor * factor);
+  gint64 attempts = g->max_attempts > 0 ? g->max_attempts : 2000;
+
+  Grid grid = {0};
+  double lo[3], hi[3];
+  region_bounds(R, lo, hi);
+  double exist_rmax = 0;
+  for (gint64 i = 0; i < sim->balls.n; i++) exist_rmax = MAX(exist_rmax, sim->balls.radius[i]);
+  grid.h = 2 * MAX(rmax / factor, exist_rmax);
+  gint64 cells = 1;
+  for (int k = 0; k < 3; k++) {
+    grid.lo[k] = lo[k] - grid.h;
+    grid.dims[k] = (gint64)ceil((hi[k] - lo[k]) / grid.h) + 3;
+    cells *= grid.dims[k];
+  }
+  while (cells > 4 * count + 4096) { /* sparse: coarser cells */
+    grid.h *= 1.5;
+    cells = 1;
+    for (int k = 0; k < 3; k++) {
+      grid.dims[k] = (gint64)ceil((hi[k] - lo[k]) / grid.h) + 3;
+      grid.lo[k] = lo[k] - grid.h;
+      cells *= grid.dims[k];
+    }
+  }
+  grid.head = g_new(gint64, cells);
+  for (gint64 c = 0; c < cells; c++) grid.head[c] = -1;
+  grid.next = g_array_new(FALSE, FALSE, sizeof(gint64));
+  grid.pos = g_array_new(FALSE, FALSE, sizeof(Sphere));
+  for (gint64 i = 0; i < sim->balls.n; i++) {
+    const double *x = sim->balls.x[i];
+    gboolean inside = TRUE;
+    for (int k = 0; k < 3; k++) inside &= x[k] >= lo[k] - grid.h && x[k] <= hi[k] + grid.h;
+    if (inside) grid_add(&grid, x, sim->balls.radius[i]);
+  }
+
+  g->first = sim->balls.n;
+  g->placed = 0;
+  g->expand_factor = factor;
+  gboolean ok = TRUE;
+  for (gint64 b = 0; b < count && ok; b++) {
+    double r = rmin + (rmax - rmin) * hdem_rng_uniform(&sim->rng);
+    double rp = r / factor, x[3];
+    gboolean placed = FALSE;
+    for (gint64 a = 0; a < attempts && !placed; a++) {
+      if (!sample(sim, R, rp, x)) break;
+      placed = grid_free_at(&grid, x, rp);
+    }
+    if (!placed) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "generate: placed only %" G_GINT64_FORMAT " of %" G_GINT64_FORMAT
+                  " balls without overlap (solid fraction %.2f of the region; random placement "
+                  "jams near 0.3): enlarge the region, place fewer balls, or give a porosity",
+                  g->placed, count, solid);
+      ok = FALSE;
+      break;
+    }
+    grid_add(&grid, x, rp);
+    HdemBallInit init = {sizeof init};
+    memcpy(init.position, x, sizeof init.position);
+    memcpy(init.velocity, g->velocity, sizeof init.velocity);
+    init.radius = rp;
+    init.material = g->material;
+    init.cluster = g->cluster;
+    if (hdem_sim_add_ball(sim, &init, error) < 0) ok = FALSE;
+    else g->placed++;
+  }
+  g_free(grid.head);
+  g_array_free(grid.next, TRUE);
+  g_array_free(grid.pos, TRUE);
+  return ok;
+}

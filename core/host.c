@@ -1,0 +1,492 @@
+/* host.c — HdemHost: everything a plugin may do, routed to the engine.
+ * Plugins never see engine structs; this file is the only place that turns
+ * ABI calls into them (so a distributed engine can later return local views
+ * and global reductions here). */
+#include "host.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "units.h"
+#include "wallspec.h"
+
+static int log_level = HDEM_LOG_WARNING;
+
+void
+hdem_host_set_log_level(int level)
+{
+  log_level = level;
+}
+
+/* ---------------- errors and messages ---------------- */
+
+static void
+set_sim_error(HdemSim *sim, GError *e)
+{
+  g_clear_error(&sim->error);
+  sim->error = e;
+}
+
+static int
+host_error(HdemSim *sim, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  char *msg = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  if (sim)
+    set_sim_error(sim, g_error_new_literal(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, msg));
+  else if (hdem_registry_current())
+    hdem_registry_set_init_error(hdem_registry_current(), msg);
+  else
+    g_printerr("hempdem: plugin error: %s\n", msg);
+  g_free(msg);
+  return HDEM_ERROR;
+}
+
+static void
+host_log(HdemSim *sim, int level, const char *fmt, ...)
+{
+  (void)sim;
+  if (level < log_level) return;
+  va_list ap;
+  va_start(ap, fmt);
+  char *msg = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  g_printerr("hempdem: %s%s\n", level >= HDEM_LOG_WARNING ? "warning: " : "", msg);
+  g_free(msg);
+}
+
+static void
+host_warn(HdemSim *sim, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  char *msg = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  if (sim) hdem_sim_warn(sim, "%s", msg);
+  else g_printerr("hempdem: warning: %s\n", msg);
+  g_free(msg);
+}
+
+static void *
+host_alloc(size_t size)
+{
+  return g_malloc0(size);
+}
+
+static void
+host_free(void *p)
+{
+  g_free(p);
+}
+
+/* ---------------- nodes ---------------- */
+
+static HdemNodeKind
+node_kind(const HdemNode *n)
+{
+  return n ? n->kind : HDEM_NODE_NULL;
+}
+
+static size_t
+node_len(const HdemNode *n)
+{
+  return n && n->items ? n->items->len : 0;
+}
+
+static const HdemNode *
+node_item(const HdemNode *n, size_t i)
+{
+  return n && n->items && i < n->items->len ? g_ptr_array_index(n->items, i) : NULL;
+}
+
+static const char *
+node_key(const HdemNode *n, size_t i)
+{
+  if (!n || n->kind != HDEM_NODE_MAP || i >= n->keys->len) return NULL;
+  return ((const HdemNode *)g_ptr_array_index(n->keys, i))->text;
+}
+
+static const HdemNode *
+node_get(const HdemNode *map, const char *key)
+{
+  HdemNode *v = hdem_node_lookup(map, key);
+  if (v) v->used = TRUE;
+  return v;
+}
+
+static const char *
+node_text(const HdemNode *n)
+{
+  return n && n->kind == HDEM_NODE_SCALAR ? n->text : NULL;
+}
+
+static int
+node_read(HdemSim *sim, const HdemNode *map, const HdemParam *table, void *out)
+{
+  HdemParamContext ctx = hdem_sim_param_context(sim);
+  GError *e = NULL;
+  if (hdem_params_read(map, table, out, &ctx, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+static int
+node_quantity(HdemSim *sim, const HdemNode *node, const char *unit, double *out)
+{
+  GError *e = NULL;
+  if (node && node->kind == HDEM_NODE_SCALAR && hdem_quantity_parse(node->text, unit, out, &e))
+    return HDEM_OK;
+  GError *located = NULL;
+  if (node)
+    hdem_node_set_error(&located, node, "%s", e ? e->message : "expected a quantity");
+  else
+    located = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "missing quantity");
+  g_clear_error(&e);
+  set_sim_error(sim, located);
+  return HDEM_ERROR;
+}
+
+static int
+node_error(HdemSim *sim, const HdemNode *node, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  char *msg = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  GError *e = NULL;
+  hdem_node_set_error(&e, node, "%s", msg);
+  g_free(msg);
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+/* ---------------- clock ---------------- */
+
+static double
+host_time(HdemSim *sim)
+{
+  return sim->time;
+}
+
+static double
+host_timestep(HdemSim *sim)
+{
+  return sim->dt;
+}
+
+static int64_t
+host_step(HdemSim *sim)
+{
+  return sim->step;
+}
+
+static double
+host_duration(HdemSim *sim)
+{
+  return sim->duration;
+}
+
+static void
+request_stop(HdemSim *sim, const char *reason)
+{
+  sim->stop_requested = TRUE;
+  if (!sim->stop_reason) sim->stop_reason = g_strdup(reason ? reason : "machine");
+}
+
+/* ---------------- materials ---------------- */
+
+static int32_t
+material_count(HdemSim *sim)
+{
+  return (int32_t)sim->materials.n;
+}
+
+static int32_t
+material_find(HdemSim *sim, const char *name)
+{
+  return hdem_materials_find(&sim->materials, name);
+}
+
+static const char *
+material_name(HdemSim *sim, int32_t m)
+{
+  return m >= 0 && (gsize)m < sim->materials.n ? sim->materials.names[m] : NULL;
+}
+
+static int
+material_get(HdemSim *sim, int32_t m, const char *key, double *value)
+{
+  return hdem_materials_get(&sim->materials, m, key, value) ? 1 : 0;
+}
+
+/* ---------------- balls ---------------- */
+
+static int64_t
+ball_add(HdemSim *sim, const HdemBallInit *init)
+{
+  GError *e = NULL;
+  gint64 i = hdem_sim_add_ball(sim, init, &e);
+  if (i < 0) set_sim_error(sim, e);
+  return i;
+}
+
+static void
+ball_view(HdemSim *sim, HdemBallView *view)
+{
+  HdemBalls *B = &sim->balls;
+  HdemBallView v = {sizeof v};
+  v.n = B->n;
+  v.id = B->id;
+  v.x = B->x;
+  v.v = B->v;
+  v.w = B->w;
+  v.f = (const double(*)[3])B->f;
+  v.t = (const double(*)[3])B->t;
+  v.radius = B->radius;
+  v.mass = B->mass;
+  v.inertia = B->inertia;
+  v.material = B->material;
+  v.cluster = B->cluster;
+  v.flags = B->flags;
+  size_t size = view->struct_size ? MIN(view->struct_size, sizeof v) : sizeof v;
+  v.struct_size = size;
+  memcpy(view, &v, size);
+}
+
+static int64_t
+ball_index(HdemSim *sim, int64_t id)
+{
+  return hdem_sim_ball_index(sim, id);
+}
+
+static void
+ball_set_radius(HdemSim *sim, int64_t i, double r)
+{
+  if (i >= 0 && i < sim->balls.n && r > 0 && isfinite(r)) hdem_sim_set_radius(sim, i, r);
+}
+
+static void
+ball_remove(HdemSim *sim, int64_t i)
+{
+  HdemBalls *B = &sim->balls;
+  if (i < 0 || i >= B->n || B->doomed[i]) return;
+  B->doomed[i] = TRUE;
+  B->n_doomed++;
+}
+
+static int
+generate(HdemSim *sim, HdemGenerate *spec)
+{
+  GError *e = NULL;
+  if (hdem_generate(sim, spec, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+/* ---------------- walls ---------------- */
+
+static int32_t
+wall_create(HdemSim *sim, const char *name, int32_t material, const double pivot[3])
+{
+  if (!name || hdem_walls_find(&sim->walls, name) >= 0) {
+    host_error(sim, "wall_create: the wall name '%s' is %s", name ? name : "(null)",
+               name ? "taken" : "missing");
+    return -1;
+  }
+  if (material < 0 || (gsize)material >= sim->materials.n) {
+    host_error(sim, "wall_create: wall '%s' needs a valid material", name);
+    return -1;
+  }
+  hdem_sim_use_material(sim, material, TRUE);
+  static const double origin[3] = {0, 0, 0};
+  return hdem_walls_create(&sim->walls, name, material, pivot ? pivot : origin);
+}
+
+static int
+wall_add_primitive(HdemSim *sim, int32_t wall, const HdemPrimitive *prim)
+{
+  if (wall < 0 || (guint)wall >= sim->walls.bodies->len)
+    return host_error(sim, "wall_add_primitive: no wall %d", wall);
+  if (wall != (int32_t)sim->walls.bodies->len - 1)
+    return host_error(sim, "wall_add_primitive: primitives go to the newest wall only");
+  GError *e = NULL;
+  if (hdem_walls_add_primitive(&sim->walls, wall, prim, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+static int
+walls_from_node(HdemSim *sim, const HdemNode *seq)
+{
+  GError *e = NULL;
+  if (hdem_walls_from_node(sim, seq, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+static int32_t
+wall_find(HdemSim *sim, const char *name)
+{
+  return hdem_walls_find(&sim->walls, name);
+}
+
+static int32_t
+wall_count(HdemSim *sim)
+{
+  return (int32_t)sim->walls.bodies->len;
+}
+
+static const char *
+wall_name(HdemSim *sim, int32_t w)
+{
+  return w >= 0 && (guint)w < sim->walls.bodies->len ? hdem_walls_body(&sim->walls, w)->name
+                                                     : NULL;
+}
+
+static void
+wall_state(HdemSim *sim, int32_t w, HdemWallState *out)
+{
+  if (w >= 0 && (guint)w < sim->walls.bodies->len) hdem_walls_state(hdem_walls_body(&sim->walls, w), out);
+}
+
+static void
+wall_set_velocity(HdemSim *sim, int32_t w, const double v[3], const double omega[3])
+{
+  if (w < 0 || (guint)w >= sim->walls.bodies->len) return;
+  HdemWall *b = hdem_walls_body(&sim->walls, w);
+  if (v) memcpy(b->v, v, sizeof b->v);
+  if (omega) memcpy(b->w, omega, sizeof b->w);
+}
+
+/* ---------------- quantities and results ---------------- */
+
+static int
+quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, uint32_t flags,
+             HdemQuantityFn fn, void *data)
+{
+  double scale;
+  HdemDim dim;
+  GError *e = NULL;
+  if (unit && !hdem_unit_parse(unit, &scale, &dim, &e)) {
+    int r = host_error(sim, "quantity '%s': bad unit: %s", name, e->message);
+    g_error_free(e);
+    return r;
+  }
+  return hdem_quantity_add(sim, name, unit, dims, flags, fn, data);
+}
+
+static void
+result(HdemSim *sim, const char *name, const char *unit, double value)
+{
+  for (guint i = 0; i < sim->results->len; i++) {
+    HdemResult *r = &g_array_index(sim->results, HdemResult, i);
+    if (strcmp(r->name, name) == 0) {
+      g_free(r->unit);
+      r->unit = g_strdup(unit ? unit : "1");
+      r->value = value;
+      return;
+    }
+  }
+  HdemResult r = {g_strdup(name), g_strdup(unit ? unit : "1"), value};
+  g_array_append_val(sim->results, r);
+}
+
+static double
+energy(HdemSim *sim, HdemEnergy which)
+{
+  switch (which) {
+    case HDEM_ENERGY_KINETIC: return hdem_sim_kinetic_energy(sim);
+    case HDEM_ENERGY_STRAIN: return sim->e_strain + sim->e_bond;
+    case HDEM_ENERGY_BOND: return sim->e_bond;
+    case HDEM_ENERGY_POTENTIAL: return hdem_sim_potential_energy(sim);
+    case HDEM_ENERGY_DAMPING: return sim->e_damping;
+    case HDEM_ENERGY_CONTACT_DISSIPATION: return sim->e_contact_dissipation;
+    case HDEM_ENERGY_BOUNDARY: return sim->e_boundary;
+  }
+  return NAN;
+}
+
+static int64_t
+contact_count(HdemSim *sim)
+{
+  return sim->contacts;
+}
+
+static double
+random_uniform(HdemSim *sim)
+{
+  return hdem_rng_uniform(&sim->rng);
+}
+
+/* ---------------- the table ---------------- */
+
+extern size_t hdem_sweep_size(const HdemSweep *sweep);
+extern int hdem_sweep_param(const HdemSweep *sweep, size_t member, const char *path, double *value);
+extern int hdem_sweep_result(const HdemSweep *sweep, size_t member, const char *name,
+                             double *value);
+extern void hdem_sweep_analysis(const HdemSweep *sweep, const char *name, const char *unit,
+                                double value);
+
+static const HdemHost host_table = {
+  .struct_size = sizeof(HdemHost),
+  .abi_major = HDEM_ABI_MAJOR,
+  .abi_minor = HDEM_ABI_MINOR,
+  .register_contact_model = hdem_registry_register_contact_model,
+  .register_machine = hdem_registry_register_machine,
+  .error = host_error,
+  .log = host_log,
+  .warn = host_warn,
+  .alloc = host_alloc,
+  .free = host_free,
+  .node_kind = node_kind,
+  .node_len = node_len,
+  .node_item = node_item,
+  .node_key = node_key,
+  .node_get = node_get,
+  .node_text = node_text,
+  .node_read = node_read,
+  .node_quantity = node_quantity,
+  .node_error = node_error,
+  .time = host_time,
+  .timestep = host_timestep,
+  .step = host_step,
+  .duration = host_duration,
+  .request_stop = request_stop,
+  .material_count = material_count,
+  .material_find = material_find,
+  .material_name = material_name,
+  .material_get = material_get,
+  .ball_add = ball_add,
+  .ball_view = ball_view,
+  .ball_index = ball_index,
+  .ball_set_radius = ball_set_radius,
+  .ball_remove = ball_remove,
+  .generate = generate,
+  .wall_create = wall_create,
+  .wall_add_primitive = wall_add_primitive,
+  .walls_from_node = walls_from_node,
+  .wall_find = wall_find,
+  .wall_count = wall_count,
+  .wall_name = wall_name,
+  .wall_state = wall_state,
+  .wall_set_velocity = wall_set_velocity,
+  .quantity_add = quantity_add,
+  .result = result,
+  .energy = energy,
+  .contact_count = contact_count,
+  .random_uniform = random_uniform,
+  .sweep_size = hdem_sweep_size,
+  .sweep_param = hdem_sweep_param,
+  .sweep_result = hdem_sweep_result,
+  .analysis = hdem_sweep_analysis,
+};
+
+const HdemHost *
+hdem_host(void)
+{
+  return &host_table;
+}

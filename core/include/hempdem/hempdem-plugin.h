@@ -1,0 +1,508 @@
+/* hempdem-plugin.h — the hempdem plugin ABI.
+ *
+ * This is the only header a contact-model or machine plugin needs. It uses
+ * nothing but the C standard library: no GLib, libyaml or HDF5 type crosses
+ * the boundary. A plugin is a shared object named after itself (`linear.so`
+ * registers the contact model `linear`) that exports one function,
+ * `hempdem_plugin_entry_v<MAJOR>`, returning a constant HdemPluginInfo.
+ *
+ * Compatibility rules (see the comment beside the ABI numbers in meson.build):
+ *   - the host loads a plugin when plugin major == host major and plugin
+ *     minor <= host minor;
+ *   - every struct shared across the boundary starts with `struct_size`;
+ *     fields are only ever appended, so a host can read an older plugin's
+ *     shorter struct and a plugin can tell which host functions exist;
+ *   - changing or removing a field is a major bump.
+ */
+#ifndef HEMPDEM_PLUGIN_H
+#define HEMPDEM_PLUGIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <math.h>
+
+#include "hempdem-version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------------- */
+/* Entry point and descriptor                                              */
+/* ---------------------------------------------------------------------- */
+
+#define HDEM_XCONCAT_(a, b) a##b
+#define HDEM_XCONCAT(a, b)  HDEM_XCONCAT_(a, b)
+#define HDEM_XSTR_(a)       #a
+#define HDEM_XSTR(a)        HDEM_XSTR_(a)
+
+/* The entry symbol carries the ABI major, so a plugin for another major is
+ * refused before any of its code runs. */
+#define HDEM_PLUGIN_ENTRY      HDEM_XCONCAT(hempdem_plugin_entry_v, HDEM_ABI_MAJOR)
+#define HDEM_PLUGIN_ENTRY_NAME HDEM_XSTR(HDEM_PLUGIN_ENTRY)
+
+/* A build fingerprint: the parts of the C implementation the ABI depends
+ * on. A plugin compiled with another data model or byte order is refused. */
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define HDEM_ABI_BIG_ENDIAN 1u
+#else
+#define HDEM_ABI_BIG_ENDIAN 0u
+#endif
+#define HDEM_ABI_FINGERPRINT                                                                       \
+  ((uint64_t)sizeof(void *) | (uint64_t)sizeof(size_t) << 8 | (uint64_t)sizeof(double) << 16 |   \
+   (uint64_t)sizeof(long) << 24 | (uint64_t)sizeof(int) << 32 |                                    \
+   (uint64_t)_Alignof(double) << 40 | (uint64_t)HDEM_ABI_BIG_ENDIAN << 48 |                       \
+   (uint64_t)HDEM_ABI_MAJOR << 56)
+
+#if defined(_WIN32)
+#define HDEM_EXPORT __declspec(dllexport)
+#else
+#define HDEM_EXPORT __attribute__((visibility("default")))
+#endif
+
+typedef struct HdemHost HdemHost;           /* host function table, see below */
+typedef struct HdemRegistrar HdemRegistrar; /* opaque: where init registers classes */
+typedef struct HdemSim HdemSim;             /* opaque: one running simulation */
+typedef struct HdemNode HdemNode;           /* opaque: one node of the experiment file */
+typedef struct HdemSweep HdemSweep;         /* opaque: the finished members of a sweep */
+
+typedef struct HdemPluginInfo {
+  size_t struct_size;     /* sizeof(HdemPluginInfo) as the plugin saw it */
+  uint32_t abi_major;     /* HDEM_ABI_MAJOR the plugin was built against */
+  uint32_t abi_minor;     /* HDEM_ABI_MINOR the plugin was built against */
+  uint64_t fingerprint;   /* HDEM_ABI_FINGERPRINT of the plugin's compiler */
+  const char *name;       /* must equal the file stem: "linear" for linear.so */
+  const char *version;    /* the plugin's own version, free form */
+  const char *description; /* one line */
+  /* Called once after the checks pass. Registers classes through
+   * host->register_contact_model / host->register_machine. Returns
+   * HDEM_OK, or HDEM_ERROR after host->error(NULL, ...). */
+  int (*init)(const HdemHost *host, HdemRegistrar *reg);
+} HdemPluginInfo;
+
+/* Put this once in a plugin's source file. */
+#define HDEM_PLUGIN_DEFINE(name_, version_, description_, init_)                                  \
+  HDEM_EXPORT const HdemPluginInfo *HDEM_PLUGIN_ENTRY(void);                                      \
+  const HdemPluginInfo *HDEM_PLUGIN_ENTRY(void)                                                    \
+  {                                                                                                \
+    static const HdemPluginInfo info = {sizeof(HdemPluginInfo),                                   \
+                                        HDEM_ABI_MAJOR,                                           \
+                                        HDEM_ABI_MINOR,                                           \
+                                        HDEM_ABI_FINGERPRINT,                                     \
+                                        name_,                                                    \
+                                        version_,                                                 \
+                                        description_,                                             \
+                                        init_};                                                   \
+    return &info;                                                                                  \
+  }
+
+enum { HDEM_OK = 0, HDEM_ERROR = 1 };
+
+/* ---------------------------------------------------------------------- */
+/* Parameter tables (declarative, like nginx's ngx_command_t)             */
+/* ---------------------------------------------------------------------- */
+
+typedef enum HdemParamType {
+  HDEM_PARAM_DOUBLE = 1, /* double: a quantity in the SI unit `unit` */
+  HDEM_PARAM_INT,        /* int64_t */
+  HDEM_PARAM_BOOL,       /* int: 0 or 1 */
+  HDEM_PARAM_STRING,     /* const char *, owned by the host for the run */
+  HDEM_PARAM_CHOICE,     /* int: index into `choices` */
+  HDEM_PARAM_VEC3,       /* double[3]: three quantities in `unit` */
+  HDEM_PARAM_MATERIAL,   /* int32_t: index of a material named in `materials:` */
+  HDEM_PARAM_NODE,       /* const HdemNode *: a raw subtree the plugin reads itself */
+  HDEM_PARAM_QUANTITY_OR_STEPS /* double: a time ("0.05 s", > 0) or a step count (bare
+                                  integer, stored negated: -100 = every 100 steps) */
+} HdemParamType;
+
+enum {
+  HDEM_PARAM_MIN_EXCLUSIVE = 1u << 0, /* value must be > min, not >= */
+  HDEM_PARAM_MAX_EXCLUSIVE = 1u << 1  /* value must be < max, not <= */
+};
+
+/* The text of `def` that marks an optional parameter with no default. The
+ * field then holds NAN (DOUBLE, VEC3), NULL (STRING, NODE), -1 (MATERIAL,
+ * CHOICE) or INT64_MIN (INT). */
+#define HDEM_OPTIONAL "~"
+
+typedef struct HdemParam {
+  const char *name;  /* key in the YAML map; NULL ends the table */
+  HdemParamType type;
+  size_t offset;     /* offsetof(the plugin's params struct, field) */
+  const char *unit;  /* SI unit giving the dimension: "m", "Pa/m", "kg/m^3", "rad/s";
+                        "1" for a dimensionless number; NULL for non-quantities */
+  const char *def;   /* default written as YAML ("2 mm", "0.7", "[0, 0, 0]", "inner");
+                        NULL = required; HDEM_OPTIONAL = optional without default */
+  double min, max;   /* inclusive range, checked only when min < max */
+  unsigned flags;    /* HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE */
+  const char *doc;   /* one line for `hempdem describe` and the config reference */
+  const char *const *choices; /* CHOICE: NULL-terminated list of allowed words */
+} HdemParam;
+
+/* ---------------------------------------------------------------------- */
+/* Contact models                                                          */
+/* ---------------------------------------------------------------------- */
+
+/* One field of per-contact history (for instance one component of the
+ * incremental shear force). The host stores it, carries it across neighbour
+ * rebuilds and zeroes it when the contact is new. When the host re-orders a
+ * pair (i, j) as (j, i), fields with flip_on_swap are negated. */
+typedef struct HdemHistoryField {
+  const char *name; /* e.g. "fs_x" */
+  const char *unit; /* e.g. "N" */
+  int flip_on_swap; /* 1 for vectors expressed as acting on ball i */
+} HdemHistoryField;
+
+/* A batch of contacts handed to one model in one call. Every array has
+ * `n` entries (structure of arrays). Geometry is computed by the host:
+ *
+ *   n    unit normal pointing from ball i to ball j (or to the wall)
+ *   overlap  ri + rj - |xj - xi| for balls, ri - distance for walls (m);
+ *        positive when touching; bond models also see negative values (a gap)
+ *   v    velocity of i relative to j at the contact point (m/s), including
+ *        the spin terms w x (xc - x)
+ *   w    angular velocity of i minus that of j (rad/s)
+ *
+ * The contact point xc is on the line of centres at distance ri - overlap/2
+ * from ball i. The host applies F to i, -F to j, and the moments
+ * (xc - xi) x F + mi to i and (xc - xj) x (-F) + mj to j.
+ *
+ * For a wall contact rj == 0 and mass_j == INFINITY; models treat the wall
+ * as flat for its curvature (R* = ri) unless they know better.
+ *
+ * `compute` must be thread-safe and allocation-free: the host calls it from
+ * several threads on disjoint batches. */
+typedef struct HdemContactBatch {
+  size_t struct_size;
+  size_t n;                       /* contacts in this batch */
+  double dt;                      /* time step (s) */
+  double time;                    /* simulated time at the end of this step (s) */
+  const double *nx, *ny, *nz;     /* unit normal, i -> j */
+  const double *overlap;          /* m, > 0 when touching */
+  const double *vx, *vy, *vz;     /* relative velocity at the contact point (m/s) */
+  const double *wx, *wy, *wz;     /* relative angular velocity (rad/s) */
+  const double *ri, *rj;          /* radii (m); rj = 0 for walls */
+  const double *mass_i, *mass_j;  /* masses (kg); INFINITY for walls and fixed balls */
+  const int32_t *pair;            /* index of the material pair given to prepare() */
+  double *const *history;         /* history[f][k]: field f of contact k */
+  double *fx, *fy, *fz;           /* OUT: force on i (N) */
+  double *mix, *miy, *miz;        /* OUT: extra moment on i (N m); NULL unless the class has
+                                     HDEM_MODEL_MOMENTS */
+  double *mjx, *mjy, *mjz;        /* OUT: extra moment on j (N m); as above */
+  int32_t *status;                /* OUT: 0 = intact; bond models write k > 0 for a break in
+                                     mode break_modes[k-1] (the host then deletes the bond) */
+  double *energy;                 /* OUT or NULL: elastic energy stored in the contact (J) */
+  double *dissipation;            /* OUT or NULL: energy dissipated in this step (J) by
+                                     friction slip and viscous damping (>= 0) */
+} HdemContactBatch;
+
+/* The material pairs one model instance handles, given to prepare(). */
+typedef struct HdemMaterialPair {
+  int32_t a, b;     /* material indices (host->material_* functions) */
+  int wall;         /* 1 when b is the material of a wall (ball-wall contacts) */
+} HdemMaterialPair;
+
+enum {
+  HDEM_MODEL_BOND = 1u << 0,      /* pairs persist from installation until broken, independent
+                                     of overlap, and act beside the pair's proximity model */
+  HDEM_MODEL_MOMENTS = 1u << 1,   /* compute() writes the moment arrays */
+  HDEM_MODEL_NONLINEAR = 1u << 2  /* stiffness depends on the state: `auto` time steps are
+                                     re-estimated at every neighbour rebuild */
+};
+
+typedef struct HdemContactModelClass {
+  size_t struct_size;       /* sizeof(HdemContactModelClass) */
+  const char *name;         /* the name users write in `model:` */
+  const char *description;  /* one line */
+  uint32_t flags;           /* HDEM_MODEL_* */
+  const HdemParam *params;  /* table for `contacts[*].params` / `bonds.*.params`, or NULL */
+  size_t params_size;       /* sizeof the struct `params` fills */
+  const HdemParam *material_keys; /* material keys this model reads beyond the host's
+                                     (`unit` and `doc` used), or NULL */
+  const HdemHistoryField *history; /* per-contact history fields */
+  uint32_t n_history;
+  const char *const *break_modes;  /* bond models: NULL-terminated names of break modes */
+
+  /* Parse: `params` is the filled params struct. Returns the instance or
+   * NULL after host->error(). */
+  void *(*create)(HdemSim *sim, const void *params);
+  /* Precompute per material pair: pairs[k] is what batch->pair == k means. */
+  int (*prepare)(void *self, HdemSim *sim, size_t n_pairs, const HdemMaterialPair *pairs);
+  /* Forces for a batch (thread-safe, allocation-free). */
+  void (*compute)(void *self, const HdemContactBatch *batch);
+  /* Tangent stiffness of each contact for the time-step estimate: kn[k] is
+   * the translational stiffness (N/m, the larger of normal and shear), kr[k]
+   * the rotational stiffness (N m/rad) beyond ks * lever arm^2, and ks[k] the
+   * shear stiffness (N/m). A contact with overlap <= 0 is a probe for a ball
+   * with no contacts yet: return the stiffness the contact will reach. */
+  void (*stiffness)(void *self, const HdemContactBatch *batch, double *kn, double *ks,
+                    double *kr);
+  void (*destroy)(void *self);
+} HdemContactModelClass;
+
+/* ---------------------------------------------------------------------- */
+/* Machines                                                                */
+/* ---------------------------------------------------------------------- */
+
+/* A machine builds the experiment (walls, particles, bonds), drives it
+ * through its stages and measures it. Hooks left NULL are never called: the
+ * set of non-NULL hooks is the hook mask, read once at load (as LAMMPS's
+ * fix setmask() is). Hooks return HDEM_OK, or HDEM_ERROR after host->error(). */
+typedef struct HdemMachineClass {
+  size_t struct_size;       /* sizeof(HdemMachineClass) */
+  const char *name;         /* the name users write in `machine.plugin` */
+  const char *description;  /* one line */
+  const HdemParam *params;  /* table for `machine.params`, or NULL */
+  size_t params_size;       /* sizeof the struct `params` fills */
+
+  /* setup: build walls, balls and bonds; declare quantities. */
+  void *(*create)(HdemSim *sim, const void *params);
+  int (*pre_step)(void *self, HdemSim *sim);    /* before positions advance: prescribe motion */
+  int (*pre_force)(void *self, HdemSim *sim);   /* positions at t+dt known, forces not yet */
+  int (*post_force)(void *self, HdemSim *sim);  /* forces known, velocities not yet updated */
+  int (*end_of_step)(void *self, HdemSim *sim); /* the step is complete: measure, change stage */
+  int (*finished)(void *self, HdemSim *sim);    /* nonzero: the protocol is complete, stop */
+  int (*summarize)(void *self, HdemSim *sim);   /* post_run: host->result() scalar results */
+  /* Across the members of a sweep (optional): read members with
+   * host->sweep_*, write with host->analysis(). `ctx` is only for errors. */
+  int (*analyze)(HdemSim *ctx, const HdemSweep *sweep);
+  void (*destroy)(void *self);
+} HdemMachineClass;
+
+/* ---------------------------------------------------------------------- */
+/* State shared with machines                                              */
+/* ---------------------------------------------------------------------- */
+
+enum {
+  HDEM_BALL_FIX_VELOCITY = 1u << 0, /* velocity is prescribed: forces do not change it */
+  HDEM_BALL_FIX_SPIN = 1u << 1      /* angular velocity is prescribed */
+};
+
+/* A new ball. Mass and inertia follow from radius and the material's
+ * density unless given (> 0). */
+typedef struct HdemBallInit {
+  size_t struct_size;
+  double position[3];         /* m */
+  double velocity[3];         /* m/s */
+  double angular_velocity[3]; /* rad/s */
+  double radius;              /* m, > 0 */
+  double mass;                /* kg; 0 = from density */
+  int32_t material;           /* material index */
+  int64_t cluster;            /* cluster id, -1 = free ball */
+  uint32_t flags;             /* HDEM_BALL_* */
+} HdemBallInit;
+
+/* The balls of this process, as arrays of length n. Pointers stay valid
+ * until balls are added or removed. Machines may write v, w (for balls with
+ * prescribed motion) and flags; radius, mass and inertia change only through
+ * host->ball_set_radius. */
+typedef struct HdemBallView {
+  size_t struct_size;
+  int64_t n;           /* number of balls */
+  const int64_t *id;   /* stable id (never reused in a run) */
+  double (*x)[3];      /* position (m) */
+  double (*v)[3];      /* velocity (m/s) */
+  double (*w)[3];      /* angular velocity (rad/s) */
+  const double (*f)[3]; /* contact + body force of the last evaluation (N) */
+  const double (*t)[3]; /* moment of the last evaluation (N m) */
+  const double *radius; /* m */
+  const double *mass;   /* kg */
+  const double *inertia; /* kg m^2 (sphere: 2/5 m r^2) */
+  const int32_t *material;
+  const int64_t *cluster; /* cluster id, -1 = free */
+  uint32_t *flags;        /* HDEM_BALL_* */
+} HdemBallView;
+
+typedef enum HdemPrimitiveType {
+  HDEM_PRIM_PLANE = 1, /* infinite plane: p = point, n = normal (balls on the +n side) */
+  HDEM_PRIM_RECTANGLE, /* p = centre, n = normal, u = in-plane axis, a x b = full size */
+  HDEM_PRIM_DISC,      /* p = centre, n = normal, a = radius */
+  HDEM_PRIM_CYLINDER,  /* p = base centre, n = axis, a = radius, b = height, side +1/-1 */
+  HDEM_PRIM_SEGMENT,   /* p = end a, u = end b, a = wire radius ("3D line") */
+  HDEM_PRIM_TRIANGLE   /* p, u, q = corners */
+} HdemPrimitiveType;
+
+/* One wall primitive, in world coordinates at the moment it is added. Discs,
+ * rectangles and triangles are two-sided; planes and cylinders one-sided. */
+typedef struct HdemPrimitive {
+  size_t struct_size;
+  HdemPrimitiveType type;
+  double p[3];  /* see HdemPrimitiveType (m) */
+  double n[3];  /* unit normal or axis */
+  double u[3];  /* rectangle axis (unit) or segment end / triangle corner (m) */
+  double q[3];  /* triangle third corner (m) */
+  double a, b;  /* sizes (m), see HdemPrimitiveType */
+  int side;     /* cylinder: -1 = balls inside (inner), +1 = outside (outer) */
+} HdemPrimitive;
+
+/* The state of a wall body. Force and moment are what the balls exert on
+ * the wall in the last evaluation; the moment is about `pivot`. */
+typedef struct HdemWallState {
+  size_t struct_size;
+  double position[3];         /* displacement of the body from where it was built (m) */
+  double rotation[4];         /* orientation quaternion (w, x, y, z) relative to build */
+  double velocity[3];         /* m/s */
+  double angular_velocity[3]; /* rad/s, about pivot */
+  double pivot[3];            /* current centre of rotation (m) */
+  double force[3];            /* N, exerted by the balls on the wall (a load cell) */
+  double torque[3];           /* N m about pivot */
+  double power;               /* W: rate of work the wall does on the balls, -(F.v + M.w) */
+  double work;                /* J: time integral of power */
+} HdemWallState;
+
+/* Random placement of balls in a region (scene generator, machines). */
+typedef enum HdemRegionType { HDEM_REGION_BOX = 1, HDEM_REGION_CYLINDER } HdemRegionType;
+
+typedef struct HdemRegion {
+  size_t struct_size;
+  HdemRegionType type;
+  double lo[3], hi[3];  /* box corners (m) */
+  double base[3];       /* cylinder base centre (m) */
+  double axis[3];       /* cylinder axis (unit) */
+  double radius, height; /* cylinder (m) */
+} HdemRegion;
+
+typedef struct HdemGenerate {
+  size_t struct_size;
+  HdemRegion region;
+  int64_t count;        /* balls to place; 0 = from porosity */
+  double porosity;      /* target porosity when count == 0 (PFC radius expansion) */
+  double radius_min, radius_max; /* uniform radius distribution (m) */
+  int32_t material;
+  int64_t cluster;      /* -1 */
+  double velocity[3];   /* initial velocity (m/s) */
+  int64_t max_attempts; /* per ball; 0 = a default */
+  double expand_factor; /* OUT: porosity mode: radii were placed at r/factor; the caller
+                           grows them back with host->ball_set_radius */
+  int64_t first;        /* OUT: index of the first generated ball */
+  int64_t placed;       /* OUT: balls placed */
+} HdemGenerate;
+
+typedef enum HdemEnergy {
+  HDEM_ENERGY_KINETIC = 1, /* 1/2 sum m v^2 + I w^2 (J) */
+  HDEM_ENERGY_STRAIN,      /* elastic energy in contacts and bonds (J) */
+  HDEM_ENERGY_BOND,        /* the bond part of strain (J) */
+  HDEM_ENERGY_POTENTIAL,   /* gravitational, -sum m g.x (J) */
+  HDEM_ENERGY_DAMPING,     /* dissipated by local damping since the start (J) */
+  HDEM_ENERGY_CONTACT_DISSIPATION, /* dissipated in contacts (friction, viscous) (J) */
+  HDEM_ENERGY_BOUNDARY     /* work done by walls on the balls since the start (J) */
+} HdemEnergy;
+
+/* A quantity a machine publishes. `out` receives dims values (1 or 3).
+ * `select` is the `id` (ball) or wall index given in the history entry, or
+ * -1 when the quantity takes no selector. */
+typedef int (*HdemQuantityFn)(void *data, HdemSim *sim, int64_t select, double *out);
+
+enum {
+  HDEM_QUANTITY_RECORD = 1u << 0,   /* always recorded as a history of the same name */
+  HDEM_QUANTITY_BY_BALL = 1u << 1,  /* history entries must give `id:` */
+  HDEM_QUANTITY_BY_WALL = 1u << 2   /* history entries must give `wall:` */
+};
+
+typedef enum HdemNodeKind {
+  HDEM_NODE_NULL = 0,
+  HDEM_NODE_SCALAR,
+  HDEM_NODE_SEQ,
+  HDEM_NODE_MAP
+} HdemNodeKind;
+
+enum { HDEM_LOG_DEBUG = 0, HDEM_LOG_INFO, HDEM_LOG_WARNING };
+
+/* ---------------------------------------------------------------------- */
+/* The host function table                                                 */
+/* ---------------------------------------------------------------------- */
+
+/* Passed to init(); valid for the life of the process. Check struct_size
+ * before calling a function appended in a later minor version:
+ *   if (host->struct_size > offsetof(HdemHost, some_new_fn)) ... */
+struct HdemHost {
+  size_t struct_size;
+  uint32_t abi_major, abi_minor;
+
+  /* registration (only inside init) */
+  int (*register_contact_model)(HdemRegistrar *reg, const HdemContactModelClass *cls);
+  int (*register_machine)(HdemRegistrar *reg, const HdemMachineClass *cls);
+
+  /* errors and messages; sim may be NULL inside init. error() returns
+   * HDEM_ERROR so `return host->error(sim, "...")` reads naturally. */
+  int (*error)(HdemSim *sim, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+  void (*log)(HdemSim *sim, int level, const char *fmt, ...)
+      __attribute__((format(printf, 3, 4)));
+  /* a warning kept in summary.json (deduplicated by text) */
+  void (*warn)(HdemSim *sim, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+  /* memory: zeroed; exits with a message when memory is exhausted */
+  void *(*alloc)(size_t size);
+  void (*free)(void *ptr);
+
+  /* experiment-file nodes */
+  HdemNodeKind (*node_kind)(const HdemNode *node);
+  size_t (*node_len)(const HdemNode *node);                        /* SEQ/MAP entries */
+  const HdemNode *(*node_item)(const HdemNode *node, size_t i);    /* SEQ item / MAP value */
+  const char *(*node_key)(const HdemNode *node, size_t i);         /* MAP key */
+  const HdemNode *(*node_get)(const HdemNode *map, const char *key); /* NULL if absent */
+  const char *(*node_text)(const HdemNode *node);                  /* SCALAR text */
+  /* validate a MAP against a table and fill `out` (unknown keys, ranges, units) */
+  int (*node_read)(HdemSim *sim, const HdemNode *map, const HdemParam *table, void *out);
+  /* a scalar quantity in SI unit `unit` */
+  int (*node_quantity)(HdemSim *sim, const HdemNode *node, const char *unit, double *out);
+  /* an error located at the node: FILE:LINE:COL: error: <path>: message */
+  int (*node_error)(HdemSim *sim, const HdemNode *node, const char *fmt, ...)
+      __attribute__((format(printf, 3, 4)));
+
+  /* clock */
+  double (*time)(HdemSim *sim);     /* s */
+  double (*timestep)(HdemSim *sim); /* s */
+  int64_t (*step)(HdemSim *sim);
+  double (*duration)(HdemSim *sim); /* solver.duration (s), INFINITY if unset */
+  void (*request_stop)(HdemSim *sim, const char *reason);
+
+  /* materials */
+  int32_t (*material_count)(HdemSim *sim);
+  int32_t (*material_find)(HdemSim *sim, const char *name); /* -1 if absent */
+  const char *(*material_name)(HdemSim *sim, int32_t material);
+  /* 1 and *value when the material sets `key`, else 0 */
+  int (*material_get)(HdemSim *sim, int32_t material, const char *key, double *value);
+
+  /* balls */
+  int64_t (*ball_add)(HdemSim *sim, const HdemBallInit *init); /* index, or -1 on error */
+  void (*ball_view)(HdemSim *sim, HdemBallView *view);          /* set view->struct_size */
+  int64_t (*ball_index)(HdemSim *sim, int64_t id);              /* -1 if not here */
+  void (*ball_set_radius)(HdemSim *sim, int64_t index, double radius); /* rescales mass */
+  void (*ball_remove)(HdemSim *sim, int64_t index); /* takes effect at the end of the step */
+  int (*generate)(HdemSim *sim, HdemGenerate *spec);
+
+  /* walls: a body is a rigid set of primitives with one pose and one load */
+  int32_t (*wall_create)(HdemSim *sim, const char *name, int32_t material, const double pivot[3]);
+  int (*wall_add_primitive)(HdemSim *sim, int32_t wall, const HdemPrimitive *prim);
+  /* walls from a `walls:` sequence in the DESIGN 3.2 shape; returns HDEM_OK */
+  int (*walls_from_node)(HdemSim *sim, const HdemNode *seq);
+  int32_t (*wall_find)(HdemSim *sim, const char *name); /* -1 if absent */
+  int32_t (*wall_count)(HdemSim *sim);
+  const char *(*wall_name)(HdemSim *sim, int32_t wall);
+  void (*wall_state)(HdemSim *sim, int32_t wall, HdemWallState *out); /* set out->struct_size */
+  void (*wall_set_velocity)(HdemSim *sim, int32_t wall, const double v[3], const double w[3]);
+
+  /* quantities, histories, results */
+  int (*quantity_add)(HdemSim *sim, const char *name, const char *unit, int dims, uint32_t flags,
+                      HdemQuantityFn fn, void *data);
+  void (*result)(HdemSim *sim, const char *name, const char *unit, double value);
+  double (*energy)(HdemSim *sim, HdemEnergy which);
+  int64_t (*contact_count)(HdemSim *sim);
+
+  /* randomness: every stream derives from the experiment seed */
+  double (*random_uniform)(HdemSim *sim); /* [0, 1) */
+
+  /* sweep analysis (inside analyze) */
+  size_t (*sweep_size)(const HdemSweep *sweep);
+  /* the swept value of member m at the dotted config path, in SI */
+  int (*sweep_param)(const HdemSweep *sweep, size_t member, const char *path, double *value);
+  int (*sweep_result)(const HdemSweep *sweep, size_t member, const char *name, double *value);
+  void (*analysis)(const HdemSweep *sweep, const char *name, const char *unit, double value);
+};
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HEMPDEM_PLUGIN_H */

@@ -1,0 +1,45 @@
+core_sources = files(
+  'balls.c',
+  'config.c',
+  'describe.c',
+  'experiment.c',
+  'forces.c',
+  'generate.c',
+  'geometry.c',
+  'host.c',
+  'json.c',
+  'materials.c',
+  'neighbor.c',
+  'params.c',
+  'quantities.c',
+  'registry.c',
+  'results.c',
+  'run.c',
+  'sampler.c',
+  'sim.c',
+  'summary.c',
+  'sweep.c',
+  'units.c',
+  'walls.c',
+  'wallspec.c',
+)
+
+registry_c_args = [
+  '-DHEMPDEM_BUILD_ROOT="@0@"'.format(meson.project_build_root()),
+  '-DHEMPDEM_BUILD_PLUGIN_DIRS="@0@"'.format(':'.join(build_plugin_dirs)),
+  '-DHEMPDEM_PLUGIN_INSTALL_DIR="@0@"'.format(plugin_dir),
+]
+
+core_inc = include_directories('.', 'include/hempdem')
+core_deps = [glib, yaml, hdf5, dl, m]
+hempdem_core = static_library('hempdem-core', core_sources, version_h,
+  include_directories : [core_inc, abi_inc],
+  c_args : registry_c_args,
+  dependencies : core_deps)
+core_dep = declare_dependency(link_with : hempdem_core,
+  include_directories : [core_inc, abi_inc],
+  dependencies : core_deps)
+
+hempdem_exe = executable('hempdem', 'cli/main.c',
+  dependencies : core_dep,
+  install : true)

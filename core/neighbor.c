@@ -1,0 +1,282 @@
+/* neighbor.c — cell grid, Verlet lists and history carry-over. */
+#include "neighbor.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "geometry.h"
+
+static void
+pairlist_clear(HdemPairList *l)
+{
+  g_free(l->start);
+  g_free(l->j);
+  g_free(l->i);
+  g_free(l->hist);
+  g_free(l->touching);
+  g_free(l->cstart);
+  g_free(l->col);
+  guint nh = l->n_hist;
+  memset(l, 0, sizeof *l);
+  l->n_hist = nh;
+}
+
+void
+hdem_neighbor_init(HdemNeighbor *nb, guint n_hist_pairs, guint n_hist_walls)
+{
+  memset(nb, 0, sizeof *nb);
+  nb->pairs.n_hist = n_hist_pairs;
+  nb->walls.n_hist = n_hist_walls;
+}
+
+void
+hdem_neighbor_clear(HdemNeighbor *nb)
+{
+  pairlist_clear(&nb->pairs);
+  pairlist_clear(&nb->walls);
+  g_free(nb->x0);
+  g_free(nb->r0);
+  g_free(nb->cell_start);
+  g_free(nb->cell_ball);
+  memset(nb, 0, sizeof *nb);
+}
+
+gboolean
+hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const HdemWalls *w)
+{
+  if (nb->builds == 0 || b->n != nb->n0) return TRUE;
+  double max_ball = 0.0;
+  for (gint64 i = 0; i < b->n; i++) {
+    double dx = b->x[i][0] - nb->x0[i][0];
+    double dy = b->x[i][1] - nb->x0[i][1];
+    double dz = b->x[i][2] - nb->x0[i][2];
+    double d = sqrt(dx * dx + dy * dy + dz * dz) + MAX(0.0, b->radius[i] - nb->r0[i]);
+    if (d > max_ball) max_ball = d;
+  }
+  if (2.0 * max_ball > nb->skin) return TRUE;
+  for (guint k = 0; k < w->bodies->len; k++) {
+    const HdemWall *body = hdem_walls_body(w, (gint32)k);
+    if (max_ball + body->moved > nb->skin) return TRUE;
+  }
+  return FALSE;
+}
+
+/* Finds entry (row, partner) in a list whose rows are sorted; -1 if absent. */
+static gint64
+pairlist_find(const HdemPairList *l, gint64 row, int32_t partner)
+{
+  gint64 lo = l->start[row], hi = l->start[row + 1];
+  while (lo < hi) {
+    gint64 mid = (lo + hi) / 2;
+    if (l->j[mid] < partner)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return (lo < l->start[row + 1] && l->j[lo] == partner) ? lo : -1;
+}
+
+/* Moves the new entries (rows in `rows`, partners in `partners`) into `l`,
+ * carrying the history of touching entries of the old list. */
+static void
+pairlist_install(HdemPairList *l, gint64 n_rows, GArray *row_len, GArray *partners,
+                 const gint64 *map, gboolean symmetric, HdemFlipFn flip_fn, void *flip_data)
+{
+  HdemPairList old = *l;
+  HdemPairList nl = {0};
+  nl.n_hist = l->n_hist;
+  nl.n_rows = n_rows;
+  nl.n = partners->len;
+  nl.cap = MAX(nl.n, 1);
+  nl.start = g_new(gint64, n_rows + 1);
+  nl.start[0] = 0;
+  for (gint64 r = 0; r < n_rows; r++) nl.start[r + 1] = nl.start[r] + g_array_index(row_len, gint64, r);
+  nl.j = (int32_t *)g_array_free(partners, FALSE);
+  nl.i = g_new(int32_t, nl.cap);
+  for (gint64 r = 0; r < n_rows; r++)
+    for (gint64 k = nl.start[r]; k < nl.start[r + 1]; k++) nl.i[k] = (int32_t)r;
+  nl.hist = g_new0(double, (gsize)nl.n_hist * nl.cap);
+  nl.touching = g_new0(uint8_t, nl.cap);
+
+  /* carry the history of old touching entries to their new place */
+  for (gint64 k = 0; k < old.n; k++) {
+    if (!old.touching[k]) continue;
+    gint64 oi = old.i[k], oj = old.j[k];
+    gint64 ni = map ? map[oi] : oi;
+    gint64 nj = symmetric ? (map ? map[oj] : oj) : oj;
+    if (ni < 0 || nj < 0) continue;
+    gboolean swapped = FALSE;
+    if (symmetric && ni > nj) {
+      gint64 t = ni;
+      ni = nj;
+      nj = t;
+      swapped = TRUE;
+    }
+    if (ni >= n_rows) continue;
+    gint64 e = pairlist_find(&nl, ni, (int32_t)nj);
+    if (e < 0) continue;
+    nl.touching[e] = 1;
+    const gboolean *flip = swapped && flip_fn ? flip_fn(flip_data, ni, nj) : NULL;
+    for (guint f = 0; f < nl.n_hist; f++) {
+      double h = old.hist[(gsize)f * old.cap + k];
+      nl.hist[(gsize)f * nl.cap + e] = (flip && flip[f]) ? -h : h;
+    }
+  }
+
+  if (symmetric) {
+    nl.cstart = g_new0(gint64, n_rows + 1);
+    for (gint64 k = 0; k < nl.n; k++) nl.cstart[nl.j[k] + 1]++;
+    for (gint64 r = 0; r < n_rows; r++) nl.cstart[r + 1] += nl.cstart[r];
+    nl.col = g_new(gint64, MAX(nl.n, 1));
+    gint64 *fill = g_memdup2(nl.cstart, sizeof(gint64) * (gsize)n_rows);
+    for (gint64 k = 0; k < nl.n; k++) nl.col[fill[nl.j[k]]++] = k;
+    g_free(fill);
+  }
+  pairlist_clear(&old);
+  *l = nl;
+}
+
+static void
+sort_row(int32_t *a, gint64 n)
+{
+  for (gint64 x = 1; x < n; x++) {
+    int32_t v = a[x];
+    gint64 y = x - 1;
+    while (y >= 0 && a[y] > v) {
+      a[y + 1] = a[y];
+      y--;
+    }
+    a[y + 1] = v;
+  }
+}
+
+void
+hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64 *map,
+                    HdemFlipFn flip, void *flip_data)
+{
+  gint64 n = b->n;
+  double skin = nb->skin;
+
+  /* --- uniform cell grid over the balls' bounding box --- */
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double rmax = 0.0;
+  for (gint64 i = 0; i < n; i++) {
+    for (int k = 0; k < 3; k++) {
+      lo[k] = MIN(lo[k], b->x[i][k]);
+      hi[k] = MAX(hi[k], b->x[i][k]);
+    }
+    rmax = MAX(rmax, b->radius[i]);
+  }
+  double h = MAX(2.0 * rmax + skin, 1e-12);
+  gint64 dims[3], n_cells;
+  for (;;) {
+    n_cells = 1;
+    for (int k = 0; k < 3; k++) {
+      dims[k] = n ? (gint64)floor((hi[k] - lo[k]) / h) + 1 : 1;
+      n_cells *= dims[k];
+    }
+    if (n_cells <= MAX(8 * n, 4096)) break;
+    h *= 1.26; /* sparse set: coarser cells keep the grid O(N) */
+  }
+  if (n_cells + 1 > nb->n_cells_alloc) {
+    nb->n_cells_alloc = n_cells + 1;
+    nb->cell_start = g_renew(gint64, nb->cell_start, nb->n_cells_alloc);
+  }
+  nb->cell_ball = g_renew(gint64, nb->cell_ball, MAX(n, 1));
+  gint64 *cell_of = g_new(gint64, MAX(n, 1));
+  memset(nb->cell_start, 0, sizeof(gint64) * (gsize)(n_cells + 1));
+  for (gint64 i = 0; i < n; i++) {
+    gint64 c[3];
+    for (int k = 0; k < 3; k++) c[k] = MIN((gint64)((b->x[i][k] - lo[k]) / h), dims[k] - 1);
+    cell_of[i] = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+    nb->cell_start[cell_of[i] + 1]++;
+  }
+  for (gint64 c = 0; c < n_cells; c++) nb->cell_start[c + 1] += nb->cell_start[c];
+  gint64 *fill = g_memdup2(nb->cell_start, sizeof(gint64) * (gsize)n_cells);
+  for (gint64 i = 0; i < n; i++) nb->cell_ball[fill[cell_of[i]]++] = i;
+  g_free(fill);
+
+  /* --- ball-ball half list: row i holds j > i within the skin --- */
+  GArray *row_len = g_array_sized_new(FALSE, FALSE, sizeof(gint64), (guint)n);
+  GArray *partners = g_array_sized_new(FALSE, FALSE, sizeof(int32_t), (guint)(n * 4));
+  for (gint64 i = 0; i < n; i++) {
+    gint64 ci = cell_of[i];
+    gint64 cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
+    guint before = partners->len;
+    for (gint64 z = MAX(cz - 1, 0); z <= MIN(cz + 1, dims[2] - 1); z++)
+      for (gint64 y = MAX(cy - 1, 0); y <= MIN(cy + 1, dims[1] - 1); y++)
+        for (gint64 x = MAX(cx - 1, 0); x <= MIN(cx + 1, dims[0] - 1); x++) {
+          gint64 c = (z * dims[1] + y) * dims[0] + x;
+          for (gint64 s = nb->cell_start[c]; s < nb->cell_start[c + 1]; s++) {
+            gint64 j = nb->cell_ball[s];
+            if (j <= i) continue;
+            double dx = b->x[j][0] - b->x[i][0];
+            double dy = b->x[j][1] - b->x[i][1];
+            double dz = b->x[j][2] - b->x[i][2];
+            double cut = b->radius[i] + b->radius[j] + skin;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) {
+              int32_t jj = (int32_t)j;
+              g_array_append_val(partners, jj);
+            }
+          }
+        }
+    gint64 len = partners->len - before;
+    sort_row(&g_array_index(partners, int32_t, before), len);
+    g_array_append_val(row_len, len);
+  }
+  g_free(cell_of);
+  pairlist_install(&nb->pairs, n, row_len, partners, map, TRUE, flip, flip_data);
+  g_array_free(row_len, TRUE);
+
+  /* --- ball-wall candidates: primitives within the skin of each ball --- */
+  guint n_prims = w->prims->len;
+  row_len = g_array_sized_new(FALSE, FALSE, sizeof(gint64), (guint)n);
+  partners = g_array_new(FALSE, FALSE, sizeof(int32_t));
+  for (gint64 i = 0; i < n; i++) {
+    guint before = partners->len;
+    for (guint p = 0; p < n_prims; p++) {
+      double dist, normal[3];
+      if (hdem_primitive_query(&g_array_index(w->prims, HdemPrimitive, p), b->x[i], b->radius[i],
+                               skin, &dist, normal)) {
+        int32_t pp = (int32_t)p;
+        g_array_append_val(partners, pp);
+      }
+    }
+    gint64 len = partners->len - before;
+    g_array_append_val(row_len, len);
+  }
+  pairlist_install(&nb->walls, n, row_len, partners, map, FALSE, NULL, NULL);
+  g_array_free(row_len, TRUE);
+
+  /* --- reference state for the rebuild test --- */
+  nb->x0 = g_realloc_n(nb->x0, (gsize)MAX(n, 1), sizeof(double[3]));
+  nb->r0 = g_renew(double, nb->r0, MAX(n, 1));
+  memcpy(nb->x0, b->x, sizeof(double[3]) * (gsize)n);
+  memcpy(nb->r0, b->radius, sizeof(double) * (gsize)n);
+  nb->n0 = n;
+  nb->builds++;
+  for (guint k = 0; k < w->bodies->len; k++) {
+    HdemWall *body = hdem_walls_body(w, (gint32)k);
+    body->moved = 0.0;
+  }
+}
+
+gint64
+hdem_neighbor_brute_force(const HdemBalls *b, double skin, GArray *out)
+{
+  gint64 count = 0;
+  for (gint64 i = 0; i < b->n; i++)
+    for (gint64 j = i + 1; j < b->n; j++) {
+      double d2 = 0;
+      for (int k = 0; k < 3; k++) d2 += (b->x[j][k] - b->x[i][k]) * (b->x[j][k] - b->x[i][k]);
+      double cut = b->radius[i] + b->radius[j] + skin;
+      if (d2 < cut * cut) {
+        count++;
+        if (out) {
+          gint64 p[2] = {i, j};
+          g_array_append_vals(out, p, 2);
+        }
+      }
+    }
+  return count;
+}

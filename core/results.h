@@ -1,0 +1,96 @@
+/* results.h — results.h5, the HDF5 file of one run (DESIGN 3.3).
+ *
+ *   /histories/<name>          float64 (N, 2) = (time s, value), attribute `unit`,
+ *                              chunked and extendible: appended during the run
+ *   /snapshots/<6 digits>/     id int64 (N), position/velocity/angular_velocity
+ *                              float64 (N, 3), radius float64 (N), material int32 (N),
+ *                              cluster int64 (N); attribute `time` (s)
+ *   /bonds/<6 digits>/         i, j int64 ids (M), state int32 (M) (0 intact, k > 0
+ *                              broken in mode k), attribute `time`
+ *   /walls/<name>/             primitives: type int32, p/n/u/q float64 (K, 3), a/b/side
+ *   /config                    attribute `yaml`: the resolved experiment
+ *   /summary                   one float64 attribute per scalar result (+ `<name>.unit`)
+ *
+ * The file is created new (truncating), flushed after every append batch so
+ * that after a crash the file holds everything up to the last flush. All the
+ * groups above exist from creation on, whatever is written later and in which
+ * order. Strings (units, yaml, names) are UTF-8, stored as variable-length
+ * strings (h5py reads them as str). Not thread-safe: call from one thread.
+ *
+ * Names (history, walls) must be non-empty, not "." and contain no '/'.
+ * Array pointers may be NULL only when the count is 0. Writing a history,
+ * snapshot, bonds or walls name/index twice is an error (EXISTS); config and
+ * summary attributes are replaced.
+ */
+#pragma once
+
+#include <glib.h>
+#include <stdint.h>
+
+G_BEGIN_DECLS
+
+/* Every message names the file and what failed, with HDF5's own reason. */
+#define HDEM_RESULTS_ERROR (hdem_results_error_quark())
+GQuark hdem_results_error_quark(void);
+typedef enum {
+  HDEM_RESULTS_ERROR_HDF5,  /* an HDF5 call failed (create, write, flush...) */
+  HDEM_RESULTS_ERROR_NAME,  /* an invalid history, walls or summary name */
+  HDEM_RESULTS_ERROR_EXISTS /* that history, snapshot, bonds or walls entry exists */
+} HdemResultsErrorCode;
+
+typedef struct HdemResults HdemResults;
+
+HdemResults *hdem_results_create(const char *path, GError **error);
+/* Closes the file (flushes first). NULL-safe. A failure to close is a g_warning. */
+void hdem_results_close(HdemResults *res);
+
+gboolean hdem_results_write_config(HdemResults *res, const char *yaml, GError **error);
+
+/* Creates /histories/<name> (empty, shape (0, 2)) and returns its handle >= 0,
+ * or -1 with *error set. `unit` is required ("1" for dimensionless). */
+int hdem_results_history_add(HdemResults *res, const char *name, const char *unit, GError **error);
+/* Appends n rows (t[k], v[k]). */
+gboolean hdem_results_history_append(HdemResults *res, int history, const double *t,
+                                     const double *v, gsize n, GError **error);
+
+typedef struct {
+  gsize n; /* balls */
+  const int64_t *id;
+  const double (*position)[3];         /* m */
+  const double (*velocity)[3];         /* m/s */
+  const double (*angular_velocity)[3]; /* rad/s */
+  const double *radius;                /* m */
+  const int32_t *material;
+  const int64_t *cluster;
+} HdemSnapshotData;
+
+/* Writes /snapshots/<index, 6 digits>. */
+gboolean hdem_results_snapshot(HdemResults *res, int index, double time,
+                               const HdemSnapshotData *data, GError **error);
+
+typedef struct {
+  gsize n;              /* bonds */
+  const int64_t *i, *j; /* ball ids */
+  const int32_t *state; /* 0 intact, k > 0 broken in mode k */
+} HdemBondData;
+gboolean hdem_results_bonds(HdemResults *res, int index, double time, const HdemBondData *data,
+                            GError **error);
+
+typedef struct {
+  gsize count;         /* primitives (not `n`: that is the normal below) */
+  const int32_t *type; /* HdemPrimitiveType */
+  const double (*p)[3], (*n)[3], (*u)[3], (*q)[3];
+  const double *a, *b;
+  const int32_t *side;
+} HdemWallData;
+gboolean hdem_results_walls(HdemResults *res, const char *name, const HdemWallData *data,
+                            GError **error);
+
+/* /summary attributes: value and `<name>.unit` (`unit` required; a name ending
+ * in ".unit" is refused). */
+gboolean hdem_results_summary(HdemResults *res, const char *name, double value, const char *unit,
+                              GError **error);
+
+gboolean hdem_results_flush(HdemResults *res, GError **error);
+
+G_END_DECLS

@@ -1,0 +1,454 @@
+/* sim.c — one simulation: lifecycle, material-pair tables, the time step
+ * and the velocity-Verlet loop with PFC local damping (DESIGN 4). */
+#include "sim.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <string.h>
+
+static void
+model_free(gpointer data)
+{
+  HdemModel *m = data;
+  if (m->self && m->cls->destroy) m->cls->destroy(m->self);
+  g_free(m->params);
+  g_free(m->label);
+  if (m->pairs) g_array_free(m->pairs, TRUE);
+  g_free(m);
+}
+
+static void
+quantity_free(gpointer data)
+{
+  HdemQuantity *q = data;
+  g_free(q->name);
+  g_free(q->unit);
+  g_free(q);
+}
+
+static void
+history_free(gpointer data)
+{
+  HdemHistory *h = data;
+  g_free(h->name);
+  g_free(h->unit);
+  g_array_free(h->t, TRUE);
+  g_array_free(h->v, TRUE);
+  g_free(h);
+}
+
+static void
+result_clear(gpointer data)
+{
+  HdemResult *r = data;
+  g_free(r->name);
+  g_free(r->unit);
+}
+
+HdemSim *
+hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *registry,
+             const HdemHost *host)
+{
+  HdemSim *sim = g_new0(HdemSim, 1);
+  sim->config = config;
+  sim->config_path = g_strdup(config_path);
+  sim->registry = registry;
+  sim->host = host;
+  sim->dt_mode = HDEM_DT_AUTO;
+  sim->dt_safety = 0.2;
+  sim->duration = INFINITY;
+  sim->max_steps = G_MAXINT64;
+  sim->max_overlap_warn = 0.1;
+  sim->threads = 1;
+  hdem_materials_init(&sim->materials);
+  hdem_balls_init(&sim->balls);
+  hdem_walls_init(&sim->walls);
+  sim->models = g_ptr_array_new_with_free_func(model_free);
+  sim->quantities = g_ptr_array_new_with_free_func(quantity_free);
+  sim->histories = g_ptr_array_new_with_free_func(history_free);
+  sim->results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
+  g_array_set_clear_func(sim->results, result_clear);
+  sim->warnings = g_ptr_array_new_with_free_func(g_free);
+  return sim;
+}
+
+void
+hdem_sim_free(HdemSim *sim)
+{
+  if (!sim) return;
+  if (sim->machine && sim->machine_cls->destroy) sim->machine_cls->destroy(sim->machine);
+  g_free(sim->machine_params);
+  if (sim->batch)
+    for (guint m = 0; m < sim->models->len; m++) hdem_batch_free(sim->batch[m]);
+  g_free(sim->batch);
+  g_ptr_array_free(sim->models, TRUE);
+  g_ptr_array_free(sim->quantities, TRUE);
+  g_ptr_array_free(sim->histories, TRUE);
+  g_array_free(sim->results, TRUE);
+  g_ptr_array_free(sim->warnings, TRUE);
+  hdem_neighbor_clear(&sim->nb);
+  hdem_walls_clear(&sim->walls);
+  hdem_balls_clear(&sim->balls);
+  hdem_materials_clear(&sim->materials);
+  g_free(sim->ball_model);
+  g_free(sim->ball_pair);
+  g_free(sim->wall_model);
+  g_free(sim->wall_pair);
+  g_free(sim->ball_material);
+  g_free(sim->wall_material);
+  g_free(sim->pair_f);
+  g_free(sim->wall_f);
+  g_free(sim->remap);
+  g_free(sim->stop_reason);
+  g_clear_error(&sim->error);
+  g_free(sim->name);
+  g_free(sim->output.dir);
+  g_free(sim->config_path);
+  hdem_node_free(sim->config);
+  g_free(sim);
+}
+
+void
+hdem_sim_warn(HdemSim *sim, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  char *msg = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  for (guint i = 0; i < sim->warnings->len; i++)
+    if (strcmp(g_ptr_array_index(sim->warnings, i), msg) == 0) {
+      g_free(msg);
+      return;
+    }
+  g_ptr_array_add(sim->warnings, msg);
+}
+
+GError *
+hdem_sim_take_error(HdemSim *sim, const char *what)
+{
+  GError *e = sim->error;
+  sim->error = NULL;
+  if (!e) e = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "%s failed", what);
+  return e;
+}
+
+/* ---------------- material pairs -> model instances ---------------- */
+
+static gboolean
+covers(const HdemModel *m, gint32 a, gint32 b)
+{
+  gint32 x = m->between[0], y = m->between[1];
+  return ((x < 0 || x == a) && (y < 0 || y == b)) || ((x < 0 || x == b) && (y < 0 || y == a));
+}
+
+void
+hdem_sim_use_material(HdemSim *sim, int32_t material, gboolean wall)
+{
+  gsize n = sim->materials.n;
+  if (material < 0 || (gsize)material >= n) return;
+  if (!sim->ball_material) {
+    sim->ball_material = g_new0(gboolean, MAX(n, 1));
+    sim->wall_material = g_new0(gboolean, MAX(n, 1));
+  }
+  gboolean *used = wall ? sim->wall_material : sim->ball_material;
+  if (!used[material]) {
+    used[material] = TRUE;
+    sim->pairs_dirty = TRUE;
+  }
+}
+
+/* Resolves one table entry; -2 marks "not looked at yet". */
+static void
+assign(HdemSim *sim, gint16 *model_tab, gint32 *pair_tab, gint32 a, gint32 b, gboolean wall)
+{
+  gsize n = sim->materials.n;
+  gsize ab = (gsize)a * n + (gsize)b, ba = (gsize)b * n + (gsize)a;
+  if (model_tab[ab] != -2) return;
+  model_tab[ab] = -1;
+  if (!wall) model_tab[ba] = -1;
+  for (guint m = 0; m < sim->n_contact_models; m++) {
+    HdemModel *model = g_ptr_array_index(sim->models, m);
+    if (!covers(model, a, b)) continue;
+    HdemMaterialPair p = {a, b, wall};
+    g_array_append_val(model->pairs, p);
+    model_tab[ab] = (gint16)m;
+    pair_tab[ab] = (gint32)model->pairs->len - 1;
+    if (!wall) {
+      model_tab[ba] = (gint16)m;
+      pair_tab[ba] = pair_tab[ab];
+    }
+    return;
+  }
+}
+
+gboolean
+hdem_sim_prepare_models(HdemSim *sim, GError **error)
+{
+  gsize n = sim->materials.n;
+  if (!sim->ball_model) {
+    gsize nn = MAX(n * n, 1);
+    sim->ball_model = g_new(gint16, nn);
+    sim->wall_model = g_new(gint16, nn);
+    sim->ball_pair = g_new0(gint32, nn);
+    sim->wall_pair = g_new0(gint32, nn);
+    for (gsize k = 0; k < nn; k++) sim->ball_model[k] = sim->wall_model[k] = -2;
+  }
+  if (!sim->ball_material) {
+    sim->ball_material = g_new0(gboolean, MAX(n, 1));
+    sim->wall_material = g_new0(gboolean, MAX(n, 1));
+  }
+  for (gsize a = 0; a < n; a++) {
+    if (!sim->ball_material[a]) continue;
+    for (gsize b = 0; b < n; b++) {
+      if (sim->ball_material[b]) assign(sim, sim->ball_model, sim->ball_pair, (gint32)a, (gint32)b, FALSE);
+      if (sim->wall_material[b]) assign(sim, sim->wall_model, sim->wall_pair, (gint32)a, (gint32)b, TRUE);
+    }
+  }
+  for (guint m = 0; m < sim->n_contact_models; m++) {
+    HdemModel *model = g_ptr_array_index(sim->models, m);
+    if (model->pairs->len == model->n_prepared) continue;
+    if (model->cls->prepare &&
+        model->cls->prepare(model->self, sim, model->pairs->len,
+                            (const HdemMaterialPair *)model->pairs->data) != HDEM_OK) {
+      GError *e = hdem_sim_take_error(sim, "prepare");
+      g_propagate_prefixed_error(error, e, "%s: ", model->label);
+      return FALSE;
+    }
+    model->n_prepared = model->pairs->len;
+  }
+  sim->pairs_dirty = FALSE;
+  return TRUE;
+}
+
+gboolean
+hdem_sim_update_timestep(HdemSim *sim, GError **error)
+{
+  sim->dt_stale = FALSE;
+  if (sim->dt_mode != HDEM_DT_AUTO) return TRUE;
+  double crit = hdem_sim_critical_timestep(sim, error);
+  if (crit < 0) return FALSE;
+  if (!isfinite(crit)) {
+    if (sim->dt > 0) return TRUE; /* nothing stiff yet: keep the step we have */
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "solver.timestep: auto found no contact stiffness (no balls, or no contact model "
+                "for their materials): give solver.timestep as a time, e.g. \"1e-5 s\"");
+    return FALSE;
+  }
+  sim->dt = sim->dt_safety * crit;
+  return TRUE;
+}
+
+/* ---------------- integration ---------------- */
+
+/* Damped half kick: v += h (F + Fd) / m with Fd = -alpha |F| sign(v) per
+ * component (PFC local damping), likewise for spin. Returns FALSE when a
+ * velocity is not finite. */
+static gboolean
+kick(HdemSim *sim, double h)
+{
+  HdemBalls *B = &sim->balls;
+  double alpha = sim->damping, work = 0.0;
+  gboolean finite = TRUE;
+  for (gint64 i = 0; i < B->n; i++) {
+    uint32_t fl = B->flags[i];
+    if (!(fl & HDEM_BALL_FIX_VELOCITY)) {
+      double inv = h / B->mass[i];
+      for (int k = 0; k < 3; k++) {
+        double F = B->f[i][k], v = B->v[i][k];
+        double Fd = alpha > 0.0 && v != 0.0 ? -alpha * fabs(F) * (v > 0 ? 1.0 : -1.0) : 0.0;
+        double vn = v + (F + Fd) * inv;
+        work += Fd * 0.5 * (v + vn) * h;
+        B->v[i][k] = vn;
+      }
+    }
+    if (!(fl & HDEM_BALL_FIX_SPIN)) {
+      double inv = h / B->inertia[i];
+      for (int k = 0; k < 3; k++) {
+        double T = B->t[i][k], w = B->w[i][k];
+        double Td = alpha > 0.0 && w != 0.0 ? -alpha * fabs(T) * (w > 0 ? 1.0 : -1.0) : 0.0;
+        double wn = w + (T + Td) * inv;
+        work += Td * 0.5 * (w + wn) * h;
+        B->w[i][k] = wn;
+      }
+    }
+    finite &= isfinite(B->v[i][0] + B->v[i][1] + B->v[i][2] + B->w[i][0] + B->w[i][1] + B->w[i][2]);
+  }
+  sim->e_damping -= work;
+  return finite;
+}
+
+static void
+drift(HdemSim *sim, double dt)
+{
+  HdemBalls *B = &sim->balls;
+  for (gint64 i = 0; i < B->n; i++)
+    for (int k = 0; k < 3; k++) B->x[i][k] += dt * B->v[i][k];
+  hdem_walls_move(&sim->walls, dt);
+}
+
+static gboolean
+report_non_finite(HdemSim *sim, GError **error)
+{
+  HdemBalls *B = &sim->balls;
+  for (gint64 i = 0; i < B->n; i++) {
+    const char *what = NULL;
+    for (int k = 0; k < 3 && !what; k++) {
+      if (!isfinite(B->f[i][k])) what = "force";
+      else if (!isfinite(B->x[i][k])) what = "position";
+      else if (!isfinite(B->v[i][k])) what = "velocity";
+      else if (!isfinite(B->w[i][k])) what = "angular velocity";
+    }
+    if (what) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "non-finite %s of ball id %" G_GINT64_FORMAT " (index %" G_GINT64_FORMAT
+                  ", material %s, radius %g m) at step %" G_GINT64_FORMAT " (t = %g s): the time "
+                  "step is probably too large for the stiffness (dt = %g s)",
+                  what, B->id[i], i, sim->materials.names[B->material[i]], B->radius[i], sim->step,
+                  sim->time, sim->dt);
+      return FALSE;
+    }
+  }
+  g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+              "non-finite state at step %" G_GINT64_FORMAT, sim->step);
+  return FALSE;
+}
+
+static gboolean
+hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **error)
+{
+  if (!fn || fn(sim->machine, sim) == HDEM_OK) return TRUE;
+  GError *e = hdem_sim_take_error(sim, name);
+  g_propagate_prefixed_error(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
+                             sim->machine_cls->name, name, sim->step);
+  return FALSE;
+}
+
+gboolean
+hdem_sim_step(HdemSim *sim, GError **error)
+{
+  const HdemMachineClass *mc = sim->machine_cls;
+  if (!hook(sim, mc->pre_step, "pre_step", error)) return FALSE;
+  if (sim->dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
+  double dt = sim->dt;
+  if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
+  drift(sim, dt);
+  sim->time += dt;
+  sim->step++;
+  if (!hook(sim, mc->pre_force, "pre_force", error)) return FALSE;
+  if (!hdem_sim_forces(sim, error)) return FALSE;
+  if (!hook(sim, mc->post_force, "post_force", error)) return FALSE;
+  if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
+  for (guint b = 0; b < sim->walls.bodies->len; b++) {
+    HdemWall *body = hdem_walls_body(&sim->walls, (gint32)b);
+    body->work += body->power * dt;
+    sim->e_boundary += body->power * dt;
+  }
+  if (sim->balls.n_doomed > 0) {
+    gint64 old_n = sim->balls.n;
+    gint64 *map = g_new(gint64, old_n);
+    hdem_balls_sweep(&sim->balls, map);
+    if (sim->remap) { /* compose with an earlier removal since the last rebuild */
+      for (gint64 k = 0; k < sim->nb.n0; k++)
+        if (sim->remap[k] >= 0) sim->remap[k] = map[sim->remap[k]];
+      g_free(map);
+    } else {
+      sim->remap = map;
+    }
+  }
+  return hook(sim, mc->end_of_step, "end_of_step", error);
+}
+
+/* ---------------- balls ---------------- */
+
+gint64
+hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error)
+{
+  const HdemMaterials *M = &sim->materials;
+  if (init->material < 0 || (gsize)init->material >= M->n) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "ball_add: material index %d does not exist", init->material);
+    return -1;
+  }
+  if (!(init->radius > 0) || !isfinite(init->radius)) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "ball_add: radius must be > 0 (got %g m)", init->radius);
+    return -1;
+  }
+  for (int k = 0; k < 3; k++)
+    if (!isfinite(init->position[k]) || !isfinite(init->velocity[k]) ||
+        !isfinite(init->angular_velocity[k])) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "ball_add: position and velocities must be finite");
+      return -1;
+    }
+  double mass = init->mass;
+  if (!(mass > 0)) {
+    double rho;
+    if (!hdem_materials_get(M, init->material, "density", &rho)) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "material '%s' has no density, which balls need: set materials.%s.density",
+                  M->names[init->material], M->names[init->material]);
+      return -1;
+    }
+    mass = rho * 4.0 / 3.0 * G_PI * init->radius * init->radius * init->radius;
+  }
+  gint64 i = hdem_balls_append(&sim->balls, init->position, init->radius, mass, init->material);
+  memcpy(sim->balls.v[i], init->velocity, sizeof(double[3]));
+  memcpy(sim->balls.w[i], init->angular_velocity, sizeof(double[3]));
+  sim->balls.cluster[i] = init->cluster;
+  sim->balls.flags[i] = init->flags;
+  hdem_sim_use_material(sim, init->material, FALSE);
+  return i;
+}
+
+void
+hdem_sim_set_radius(HdemSim *sim, gint64 i, double radius)
+{
+  HdemBalls *B = &sim->balls;
+  double s = radius / B->radius[i];
+  B->mass[i] *= s * s * s;
+  B->radius[i] = radius;
+  B->inertia[i] = 0.4 * B->mass[i] * radius * radius;
+}
+
+gint64
+hdem_sim_ball_index(const HdemSim *sim, gint64 id)
+{
+  /* ids grow with insertion and removal keeps order: the id array is sorted */
+  const HdemBalls *B = &sim->balls;
+  gint64 lo = 0, hi = B->n;
+  while (lo < hi) {
+    gint64 mid = (lo + hi) / 2;
+    if (B->id[mid] < id)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo < B->n && B->id[lo] == id ? lo : -1;
+}
+
+/* ---------------- energies ---------------- */
+
+double
+hdem_sim_kinetic_energy(const HdemSim *sim)
+{
+  const HdemBalls *B = &sim->balls;
+  double e = 0.0;
+  for (gint64 i = 0; i < B->n; i++) {
+    const double *v = B->v[i], *w = B->w[i];
+    e += B->mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+         B->inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  }
+  return 0.5 * e;
+}
+
+double
+hdem_sim_potential_energy(const HdemSim *sim)
+{
+  const HdemBalls *B = &sim->balls;
+  const double *g = sim->gravity;
+  double e = 0.0;
+  for (gint64 i = 0; i < B->n; i++)
+    e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
+  return e;
+}

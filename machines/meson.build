@@ -1,0 +1,3 @@
+foreach machine : machine_names
+  subdir(machine)
+endforeach

@@ -1,0 +1,1 @@
+shared_module('scene', 'scene.c', kwargs : plugin_kwargs, dependencies : m)

@@ -1,0 +1,72 @@
+project('hempdem', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0.0',
+  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=release', 'b_ndebug=if-release'])
+
+# ---------------------------------------------------------------------------
+# Plugin ABI version. Bump rules:
+#   - append a field to a struct shared with plugins (HdemHost, a class struct,
+#     HdemContactBatch, ...) or add an enum value  -> minor + 1
+#   - change the type, meaning or position of any field, remove one, or change
+#     a function's signature                       -> major + 1, minor = 0
+# The host loads a plugin when plugin major == host major and plugin minor <=
+# host minor. The major is part of the entry symbol (hempdem_plugin_entry_v1).
+# ---------------------------------------------------------------------------
+abi_major = 1
+abi_minor = 0
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-initializers', language : 'c')
+
+glib = dependency('glib-2.0', version : '>= 2.66')
+yaml = dependency('yaml-0.1')
+hdf5 = dependency('hdf5', language : 'c')
+dl = cc.find_library('dl', required : false)
+m = cc.find_library('m', required : false)
+openmp = dependency('openmp', required : get_option('openmp'))
+
+plugin_dir = get_option('prefix') / get_option('libdir') / 'hempdem' / 'plugins'
+if not plugin_dir.startswith('/')
+  plugin_dir = '/' + plugin_dir
+endif
+
+version_conf = configuration_data()
+version_conf.set('VERSION', meson.project_version())
+version_conf.set('ABI_MAJOR', abi_major)
+version_conf.set('ABI_MINOR', abi_minor)
+version_h = configure_file(input : 'core/include/hempdem/hempdem-version.h.in',
+  output : 'hempdem-version.h', configuration : version_conf)
+install_headers('core/include/hempdem/hempdem-plugin.h', version_h, subdir : 'hempdem')
+
+abi_inc = include_directories('core/include/hempdem', '.')
+
+# every plugin: a shared_module named after its folder, no "lib" prefix
+plugin_kwargs = {
+  'name_prefix' : '',
+  'include_directories' : abi_inc,
+  'gnu_symbol_visibility' : 'hidden',
+  'install' : true,
+  'install_dir' : plugin_dir,
+}
+# the plugins of this tree; a build tree finds them without installing
+contact_model_names = ['linear']
+machine_names = ['scene']
+build_plugin_dirs = []
+foreach name : contact_model_names
+  build_plugin_dirs += meson.project_build_root() / 'contact_models' / name
+endforeach
+foreach name : machine_names
+  build_plugin_dirs += meson.project_build_root() / 'machines' / name
+endforeach
+
+subdir('core')
+subdir('contact_models')
+subdir('machines')
+subdir('tests')
+
+pkg = import('pkgconfig')
+pkg.generate(name : 'hempdem-plugin',
+  description : 'hempdem plugin ABI (header only)',
+  subdirs : 'hempdem',
+  variables : ['plugindir=${libdir}/hempdem/plugins', 'abi_major=@0@'.format(abi_major)])

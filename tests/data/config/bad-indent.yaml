@@ -1,0 +1,4 @@
+machine:
+  plugin: shear_box
+ params:
+    kn: 5e4

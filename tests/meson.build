@@ -1,0 +1,31 @@
+subdir('fixtures')
+
+unit_tests = {
+  'units' : 'test-units.c',
+  'config' : 'test-config.c',
+  'params' : 'test-params.c',
+  'results' : 'test-results.c',
+  'json' : 'test-json.c',
+  'geometry' : 'test-geometry.c',
+}
+foreach name, src : unit_tests
+  test(name, executable('test-' + name, src, dependencies : core_dep),
+    env : ['G_TEST_SRCDIR=' + meson.current_source_dir(),
+           'G_TEST_BUILDDIR=' + meson.current_build_dir()],
+    protocol : 'tap', timeout : 120, suite : 'unit')
+endforeach
+
+test('loader', executable('test-loader', 'test-loader.c', dependencies : core_dep,
+    c_args : registry_c_args),
+  env : ['HEMPDEM_FIXTURE_DIR=' + fixture_dir],
+  depends : fixture_modules,
+  protocol : 'tap', suite : 'unit')
+
+engine_tests = {
+  'neighbor' : 'test-neighbor.c',
+  'linear' : 'test-linear.c',
+}
+foreach name, src : engine_tests
+  test(name, executable('test-' + name, src, dependencies : core_dep),
+    protocol : 'tap', timeout : 300, suite : 'physics')
+endforeach

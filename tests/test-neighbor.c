@@ -1,0 +1,146 @@
+/* test-neighbor.c — Verlet lists on the cell grid equal brute force, also
+ * after motion and rebuilds, and history follows its pair. */
+#include <string.h>
+
+#include "neighbor.h"
+#include "rng.h"
+
+static void
+random_balls(HdemBalls *b, gint64 n, double box, double rmin, double rmax, HdemRng *rng)
+{
+  hdem_balls_init(b);
+  for (gint64 i = 0; i < n; i++) {
+    double x[3] = {box * hdem_rng_uniform(rng), box * hdem_rng_uniform(rng),
+                   0.3 * box * hdem_rng_uniform(rng)};
+    double r = rmin + (rmax - rmin) * hdem_rng_uniform(rng);
+    hdem_balls_append(b, x, r, 1.0, 0);
+  }
+}
+
+/* Every brute-force pair is in the list exactly once, and nothing else. */
+static void
+assert_equal_to_brute_force(const HdemNeighbor *nb, const HdemBalls *b)
+{
+  GArray *ref = g_array_new(FALSE, FALSE, sizeof(gint64));
+  gint64 n_ref = hdem_neighbor_brute_force(b, nb->skin, ref);
+  g_assert_cmpint(nb->pairs.n, ==, n_ref);
+  for (gint64 k = 0; k < n_ref; k++) {
+    gint64 i = g_array_index(ref, gint64, 2 * k), j = g_array_index(ref, gint64, 2 * k + 1);
+    gboolean found = FALSE;
+    for (gint64 e = nb->pairs.start[i]; e < nb->pairs.start[i + 1]; e++) found |= nb->pairs.j[e] == j;
+    g_assert_true(found);
+  }
+  /* rows sorted, transposed index consistent */
+  for (gint64 i = 0; i < b->n; i++)
+    for (gint64 e = nb->pairs.start[i] + 1; e < nb->pairs.start[i + 1]; e++)
+      g_assert_cmpint(nb->pairs.j[e - 1], <, nb->pairs.j[e]);
+  gint64 col_total = 0;
+  for (gint64 i = 0; i < b->n; i++)
+    for (gint64 c = nb->pairs.cstart[i]; c < nb->pairs.cstart[i + 1]; c++) {
+      g_assert_cmpint(nb->pairs.j[nb->pairs.col[c]], ==, i);
+      col_total++;
+    }
+  g_assert_cmpint(col_total, ==, nb->pairs.n);
+  g_array_free(ref, TRUE);
+}
+
+static void
+test_brute_force(void)
+{
+  HdemRng rng;
+  hdem_rng_seed(&rng, 42, 0);
+  HdemBalls b;
+  random_balls(&b, 3000, 0.05, 0.4e-3, 1.0e-3, &rng);
+  HdemWalls w;
+  hdem_walls_init(&w);
+  HdemNeighbor nb;
+  hdem_neighbor_init(&nb, 1, 1);
+  nb.skin = 0.2e-3;
+  hdem_neighbor_build(&nb, &b, &w, NULL, NULL, NULL);
+  g_assert_cmpint(nb.pairs.n, >, 1000); /* the case is not trivial */
+  assert_equal_to_brute_force(&nb, &b);
+
+  /* move every ball by less than skin/2: no rebuild needed, and every pair
+   * that now touches (surface gap < 0) is still in the list */
+  double(*x0)[3] = g_memdup2(b.x, sizeof(double[3]) * (gsize)b.n);
+  for (int round = 0; round < 5; round++) {
+    for (gint64 i = 0; i < b.n; i++)
+      for (int k = 0; k < 3; k++)
+        b.x[i][k] = x0[i][k] + 0.099e-3 / sqrt(3.0) * (2 * hdem_rng_uniform(&rng) - 1);
+    g_assert_false(hdem_neighbor_needs_rebuild(&nb, &b, &w));
+    GArray *touch = g_array_new(FALSE, FALSE, sizeof(gint64));
+    gint64 nt = hdem_neighbor_brute_force(&b, 0.0, touch);
+    for (gint64 k = 0; k < nt; k++) {
+      gint64 i = g_array_index(touch, gint64, 2 * k), j = g_array_index(touch, gint64, 2 * k + 1);
+      gboolean found = FALSE;
+      for (gint64 e = nb.pairs.start[i]; e < nb.pairs.start[i + 1]; e++) found |= nb.pairs.j[e] == j;
+      g_assert_true(found);
+    }
+    g_array_free(touch, TRUE);
+  }
+  g_free(x0);
+  /* a large move requires a rebuild, after which the list is exact again */
+  for (gint64 i = 0; i < b.n; i++) b.x[i][0] += 0.3e-3 * hdem_rng_uniform(&rng);
+  g_assert_true(hdem_neighbor_needs_rebuild(&nb, &b, &w));
+  hdem_neighbor_build(&nb, &b, &w, NULL, NULL, NULL);
+  assert_equal_to_brute_force(&nb, &b);
+  g_assert_cmpint(nb.builds, ==, 2);
+  hdem_neighbor_clear(&nb);
+  hdem_walls_clear(&w);
+  hdem_balls_clear(&b);
+}
+
+/* History of touching pairs moves with the pair across a rebuild in which
+ * balls were removed (indices shift). */
+static void
+test_history_carry_over(void)
+{
+  HdemRng rng;
+  hdem_rng_seed(&rng, 7, 0);
+  HdemBalls b;
+  random_balls(&b, 800, 0.02, 0.5e-3, 0.8e-3, &rng);
+  HdemWalls w;
+  hdem_walls_init(&w);
+  HdemNeighbor nb;
+  hdem_neighbor_init(&nb, 2, 0);
+  nb.skin = 0.1e-3;
+  hdem_neighbor_build(&nb, &b, &w, NULL, NULL, NULL);
+  /* tag every pair: history = (id_i, id_j), all touching */
+  for (gint64 e = 0; e < nb.pairs.n; e++) {
+    nb.pairs.touching[e] = 1;
+    nb.pairs.hist[e] = (double)b.id[nb.pairs.i[e]];
+    nb.pairs.hist[nb.pairs.cap + e] = (double)b.id[nb.pairs.j[e]];
+  }
+  gint64 before = nb.pairs.n;
+  /* remove every third ball */
+  for (gint64 i = 0; i < b.n; i += 3) {
+    b.doomed[i] = TRUE;
+    b.n_doomed++;
+  }
+  gint64 old_n = b.n;
+  gint64 *map = g_new(gint64, old_n);
+  hdem_balls_sweep(&b, map);
+  hdem_neighbor_build(&nb, &b, &w, map, NULL, NULL);
+  g_assert_cmpint(nb.pairs.n, <, before);
+  gint64 carried = 0;
+  for (gint64 e = 0; e < nb.pairs.n; e++) {
+    if (!nb.pairs.touching[e]) continue;
+    carried++;
+    g_assert_cmpfloat(nb.pairs.hist[e], ==, (double)b.id[nb.pairs.i[e]]);
+    g_assert_cmpfloat(nb.pairs.hist[nb.pairs.cap + e], ==, (double)b.id[nb.pairs.j[e]]);
+  }
+  g_assert_cmpint(carried, ==, nb.pairs.n); /* nobody moved: every surviving pair kept its history */
+  g_free(map);
+  hdem_neighbor_clear(&nb);
+  hdem_walls_clear(&w);
+  hdem_balls_clear(&b);
+}
+
+int
+main(int argc, char **argv)
+{
+  g_test_init(&argc, &argv, NULL);
+  g_test_add_func("/neighbor/brute-force", test_brute_force);
+  g_test_add_func("/neighbor/history-carry-over", test_history_carry_over);
+  return g_test_run();
+}
