@@ -61,6 +61,7 @@ foreach name : machine_names
 endforeach
 
 subdir('core')
+hempdem_exe = executable('hempdem', 'core/cli/main.c', dependencies : core_dep, install : true)
 subdir('contact_models')
 subdir('machines')
 subdir('tests')

@@ -21,7 +21,7 @@ typedef struct {
 
 #define T(f) offsetof(TopLevel, f)
 static const HdemParam top_table[] = {
-  {"hempdem", HDEM_PARAM_INT, T(hempdem), NULL, REQ, 1, 1, 0,
+  {"hempdem", HDEM_PARAM_INT, T(hempdem), NULL, REQ, 0, 0, 0,
    "schema version of the experiment file; this hempdem reads 1"},
   {"name", HDEM_PARAM_STRING, T(name), NULL, OPT, 0, 0, 0,
    "name of the experiment (default: the file name)"},
@@ -191,7 +191,7 @@ model_create(HdemSim *sim, const HdemClass *cls, const HdemNode *params, char *l
   m->self = mc->create(sim, m->params);
   if (!m->self) {
     GError *e = hdem_sim_take_error(sim, "create");
-    g_propagate_prefixed_error(error, e, "%s: ", label);
+    hdem_propagate_prefixed(error, e, "%s: ", label);
     return NULL;
   }
   return m;
@@ -344,11 +344,19 @@ setup_machine(HdemSim *sim, const HdemNode *node, const HdemRegistry *reg, gbool
     ok = !cls->machine->params ||
          hdem_params_read(m.params, cls->machine->params, sim->machine_params, &ctx, error);
   }
+  if (ok && !sim->machine_cls->finished && !isfinite(sim->duration) &&
+      sim->max_steps == G_MAXINT64) {
+    hdem_node_set_error(error, node,
+                        "nothing ends this run: machine %s has no stop rule of its own, so give "
+                        "solver.duration (or solver.max_steps)",
+                        m.plugin);
+    ok = FALSE;
+  }
   if (ok && build) {
     sim->machine = sim->machine_cls->create(sim, sim->machine_params);
     if (!sim->machine) {
       GError *e = hdem_sim_take_error(sim, "create");
-      g_propagate_prefixed_error(error, e, "machine %s: ", m.plugin);
+      hdem_propagate_prefixed(error, e, "machine %s: ", m.plugin);
       ok = FALSE;
     }
   }
@@ -412,6 +420,13 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     sim->seed = (guint64)top.seed;
     hdem_rng_seed(&sim->rng, sim->seed, 1);
   }
+  if (ok && top.hempdem != 1) {
+    hdem_node_set_error(error, hdem_node_lookup(config, "hempdem"),
+                        "this is schema version %" G_GINT64_FORMAT "; this hempdem (%s) reads "
+                        "version 1: write `hempdem: 1` or use a newer hempdem",
+                        (gint64)top.hempdem, HEMPDEM_VERSION);
+    ok = FALSE;
+  }
   ok = ok && add_model_material_keys(sim, &top, reg, error);
   ok = ok && hdem_materials_read(&sim->materials, top.materials, error);
   ok = ok && setup_models(sim, &top, reg, error);
@@ -441,6 +456,12 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
   }
   hdem_params_clear(top_table, &top);
   if (!ok) {
+    /* every message names the file; located ones do already */
+    if (error && *error && !strstr((*error)->message, ": error: ")) {
+      GError *e = *error;
+      *error = NULL;
+      hdem_propagate_prefixed(error, e, "%s: error: ", path);
+    }
     hdem_sim_free(sim);
     return NULL;
   }

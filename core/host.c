@@ -164,6 +164,16 @@ node_error(HdemSim *sim, const HdemNode *node, const char *fmt, ...)
   return HDEM_ERROR;
 }
 
+static int
+error_at(HdemSim *sim, const HdemNode *node)
+{
+  if (!node) return HDEM_ERROR;
+  GError *e = NULL;
+  hdem_node_set_error(&e, node, "%s", sim->error ? sim->error->message : "failed");
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
 /* ---------------- clock ---------------- */
 
 static double
@@ -451,6 +461,7 @@ static const HdemHost host_table = {
   .node_read = node_read,
   .node_quantity = node_quantity,
   .node_error = node_error,
+  .error_at = error_at,
   .time = host_time,
   .timestep = host_timestep,
   .step = host_step,

@@ -39,7 +39,3 @@ hempdem_core = static_library('hempdem-core', core_sources, version_h,
 core_dep = declare_dependency(link_with : hempdem_core,
   include_directories : [core_inc, abi_inc],
   dependencies : core_deps)
-
-hempdem_exe = executable('hempdem', 'cli/main.c',
-  dependencies : core_dep,
-  install : true)

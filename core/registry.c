@@ -781,7 +781,7 @@ hdem_registry_find(const HdemRegistry *reg, HdemClassKind kind, const char *name
   g_ptr_array_sort(known, compare_strings);
 
   GString *msg = g_string_new(NULL);
-  g_string_append_printf(msg, "no %s named \"%s\"", what, name);
+  g_string_append_printf(msg, "no %s named '%s'", what, name);
   /* Same threshold as the config's "did you mean" (config.h). */
   gsize limit = MAX(2, strlen(name) / 3), best_d = G_MAXSIZE;
   const char *best = NULL;
@@ -792,20 +792,21 @@ hdem_registry_find(const HdemRegistry *reg, HdemClassKind kind, const char *name
       best = g_ptr_array_index(known, i);
     }
   }
-  if (best != NULL) g_string_append_printf(msg, "; did you mean \"%s\"?", best);
+  if (best != NULL) g_string_append_printf(msg, ": did you mean '%s'?", best);
   HdemClassKind other =
       kind == HDEM_CLASS_CONTACT_MODEL ? HDEM_CLASS_MACHINE : HDEM_CLASS_CONTACT_MODEL;
   const HdemClass *elsewhere = g_hash_table_lookup(reg->by_kind[other], name);
   if (elsewhere != NULL)
-    g_string_append_printf(msg, "; \"%s\" is a %s (from %s), not a %s", name, kind_word(other),
+    g_string_append_printf(msg, " ('%s' is a %s from %s, not a %s)", name, kind_word(other),
                            elsewhere->plugin->path, what);
   if (known->len == 0)
-    g_string_append_printf(msg, "; no %ss are loaded", what);
+    g_string_append_printf(msg, " (no %ss are loaded)", what);
   else {
-    g_string_append_printf(msg, "; known %ss: ", what);
+    g_string_append_printf(msg, " (known %ss: ", what);
     for (guint i = 0; i < known->len; i++)
       g_string_append_printf(msg, "%s%s", i > 0 ? ", " : "",
                              (const char *)g_ptr_array_index(known, i));
+    g_string_append(msg, ")");
   }
   for (guint i = 0; i < reg->plugins->len; i++) {
     const RegistryPlugin *p = g_ptr_array_index(reg->plugins, i);

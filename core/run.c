@@ -134,19 +134,13 @@ finished(HdemSim *sim, GError **error)
     int r = mc->finished(sim->machine, sim);
     if (r < 0) {
       GError *e = hdem_sim_take_error(sim, "finished");
-      g_propagate_prefixed_error(error, e, "machine %s, finished: ", mc->name);
+      hdem_propagate_prefixed(error, e, "machine %s, finished: ", mc->name);
       return TRUE;
     }
     if (r > 0) {
       if (!sim->stop_reason) sim->stop_reason = g_strdup_printf("machine %s finished", mc->name);
       return TRUE;
     }
-  }
-  if (!isfinite(sim->duration) && !mc->finished && sim->max_steps == G_MAXINT64) {
-    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                "nothing ends this run: machine %s has no stop rule, so give solver.duration",
-                mc->name);
-    return TRUE;
   }
   return FALSE;
 }
@@ -219,7 +213,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   const HdemMachineClass *mc = sim->machine_cls;
   if (run_ok && mc->summarize && mc->summarize(sim->machine, sim) != HDEM_OK) {
     GError *se = hdem_sim_take_error(sim, "summarize");
-    g_propagate_prefixed_error(&e, se, "machine %s, summarize: ", mc->name);
+    hdem_propagate_prefixed(&e, se, "machine %s, summarize: ", mc->name);
     run_ok = FALSE;
   }
   if (sim->worst_overlap_ratio > sim->max_overlap_warn)

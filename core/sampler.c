@@ -170,7 +170,7 @@ hdem_histories_sample(HdemSim *sim, GError **error)
     if (h->q != cached || h->select != cached_select) {
       if (h->q->fn(h->q->data, sim, h->select, value) != HDEM_OK) {
         GError *e = hdem_sim_take_error(sim, "quantity");
-        g_propagate_prefixed_error(error, e, "quantity %s: ", h->q->name);
+        hdem_propagate_prefixed(error, e, "quantity %s: ", h->q->name);
         return FALSE;
       }
       cached = h->q;

@@ -132,6 +132,37 @@ hdem_sim_take_error(HdemSim *sim, const char *what)
   return e;
 }
 
+void
+hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  char *prefix = g_strdup_vprintf(fmt, ap);
+  va_end(ap);
+  const char *mark = strstr(src->message, ": error: ");
+  gboolean located = FALSE;
+  if (mark) { /* FILE:LINE:COL before the mark? */
+    const char *p = mark;
+    int colons = 0;
+    while (p > src->message && colons < 2) {
+      p--;
+      if (*p == ':') colons++;
+      else if (!g_ascii_isdigit(*p)) break;
+    }
+    located = colons == 2 && *p == ':';
+  }
+  if (located) {
+    gsize head = (gsize)(mark - src->message) + strlen(": error: ");
+    char *msg = g_strdup_printf("%.*s%s%s", (int)head, src->message, prefix, src->message + head);
+    g_free(src->message);
+    src->message = msg;
+    g_propagate_error(dest, src);
+  } else {
+    g_propagate_prefixed_error(dest, src, "%s", prefix);
+  }
+  g_free(prefix);
+}
+
 /* ---------------- material pairs -> model instances ---------------- */
 
 static gboolean
@@ -211,7 +242,7 @@ hdem_sim_prepare_models(HdemSim *sim, GError **error)
         model->cls->prepare(model->self, sim, model->pairs->len,
                             (const HdemMaterialPair *)model->pairs->data) != HDEM_OK) {
       GError *e = hdem_sim_take_error(sim, "prepare");
-      g_propagate_prefixed_error(error, e, "%s: ", model->label);
+      hdem_propagate_prefixed(error, e, "%s: ", model->label);
       return FALSE;
     }
     model->n_prepared = model->pairs->len;
@@ -301,8 +332,8 @@ report_non_finite(HdemSim *sim, GError **error)
     if (what) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                   "non-finite %s of ball id %" G_GINT64_FORMAT " (index %" G_GINT64_FORMAT
-                  ", material %s, radius %g m) at step %" G_GINT64_FORMAT " (t = %g s): the time "
-                  "step is probably too large for the stiffness (dt = %g s)",
+                  ", material %s, radius %g m) at step %" G_GINT64_FORMAT " (t = %g s); the usual "
+                  "cause is a time step too large for the contact stiffness (dt = %g s)",
                   what, B->id[i], i, sim->materials.names[B->material[i]], B->radius[i], sim->step,
                   sim->time, sim->dt);
       return FALSE;
@@ -318,7 +349,7 @@ hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **erro
 {
   if (!fn || fn(sim->machine, sim) == HDEM_OK) return TRUE;
   GError *e = hdem_sim_take_error(sim, name);
-  g_propagate_prefixed_error(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
+  hdem_propagate_prefixed(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
                              sim->machine_cls->name, name, sim->step);
   return FALSE;
 }

@@ -200,6 +200,11 @@ gboolean hdem_generate(HdemSim *sim, HdemGenerate *spec, GError **error);
 /* Resolves material names against this simulation's materials. */
 HdemParamContext hdem_sim_param_context(HdemSim *sim);
 
+/* Moves `src` into `dest` with a prefix; a located message
+ * ("FILE:LINE:COL: error: ...") keeps its location first and gets the
+ * prefix after it. */
+void hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...) G_GNUC_PRINTF(3, 4);
+
 /* Energies (J). */
 double hdem_sim_kinetic_energy(const HdemSim *sim);
 double hdem_sim_potential_energy(const HdemSim *sim);

@@ -1,4 +1,5 @@
 subdir('fixtures')
+subdir('plugins')
 
 unit_tests = {
   'units' : 'test-units.c',
@@ -29,3 +30,7 @@ foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),
     protocol : 'tap', timeout : 300, suite : 'physics')
 endforeach
+
+python3 = find_program('/usr/bin/python3', 'python3')
+test('cli', python3, args : [files('test_cli.py'), hempdem_exe, test_plugin_dir],
+  depends : [hempdem_exe, test_plugin], timeout : 600, suite : 'cli')

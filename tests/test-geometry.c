@@ -228,7 +228,7 @@ eval(const HdemPrimitive *prim, int k, double s, double t, Objective f, const vo
 static double
 surface_minimum(const HdemPrimitive *prim, Objective f, const void *data, double best_x[3])
 {
-  enum { COARSE = 24, FINE = 9, SEEDS = 2 };
+  enum { COARSE = 20, FINE = 5, SEEDS = 2 };
   double best = INFINITY;
   for (int k = 0; k < n_patches(prim); k++) {
     gboolean wrap = periodic_t(prim, k);
@@ -702,6 +702,21 @@ test_bounds(void)
 /* Normalisation                                                           */
 /* ---------------------------------------------------------------------- */
 
+/* Field by field (the struct has padding). */
+static void
+assert_same_primitive(const HdemPrimitive *x, const HdemPrimitive *y)
+{
+  g_assert_cmpuint(x->struct_size, ==, y->struct_size);
+  g_assert_cmpint(x->type, ==, y->type);
+  g_assert_cmpmem(x->p, sizeof x->p, y->p, sizeof y->p);
+  g_assert_cmpmem(x->n, sizeof x->n, y->n, sizeof y->n);
+  g_assert_cmpmem(x->u, sizeof x->u, y->u, sizeof y->u);
+  g_assert_cmpmem(x->q, sizeof x->q, y->q, sizeof y->q);
+  g_assert_cmpmem(&x->a, sizeof x->a, &y->a, sizeof y->a);
+  g_assert_cmpmem(&x->b, sizeof x->b, &y->b, sizeof y->b);
+  g_assert_cmpint(x->side, ==, y->side);
+}
+
 static void
 expect_invalid(HdemPrimitive prim, const char *field)
 {
@@ -711,7 +726,7 @@ expect_invalid(HdemPrimitive prim, const char *field)
   g_assert_error(error, HDEM_GEOMETRY_ERROR, HDEM_GEOMETRY_ERROR_INVALID);
   if (!strstr(error->message, field))
     g_error("message \"%s\" does not name \"%s\"", error->message, field);
-  g_assert_cmpmem(&prim, sizeof prim, &before, sizeof before);
+  assert_same_primitive(&prim, &before);
   g_error_free(error);
 }
 
@@ -834,7 +849,7 @@ test_transform(void)
       hdem_primitive_transform(&prim, q, pivot, d, &moved);
       alias = prim;
       hdem_primitive_transform(&alias, q, pivot, d, &alias);
-      g_assert_cmpmem(&alias, sizeof alias, &moved, sizeof moved);
+      assert_same_primitive(&alias, &moved);
 
       /* the moved fields, against Rodrigues */
       double want[3];

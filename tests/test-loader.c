@@ -162,7 +162,7 @@ test_good(void)
   /* Kinds are separate name spaces. */
   g_assert_null(hdem_registry_find(reg, HDEM_CLASS_MACHINE, "fixture_spring", &error));
   g_assert_error(error, HDEM_PLUGIN_ERROR, HDEM_PLUGIN_ERROR_NOT_FOUND);
-  g_assert_nonnull(strstr(error->message, "\"fixture_spring\" is a contact model"));
+  g_assert_nonnull(strstr(error->message, "'fixture_spring' is a contact model"));
   g_clear_error(&error);
 
   /* The same file again is the same plugin, not a second one. */
@@ -569,8 +569,8 @@ test_find_suggests(void)
 
   g_assert_null(hdem_registry_find(reg, HDEM_CLASS_CONTACT_MODEL, "fixture_sprnig", &error));
   g_assert_error(error, HDEM_PLUGIN_ERROR, HDEM_PLUGIN_ERROR_NOT_FOUND);
-  g_assert_nonnull(strstr(error->message, "no contact model named \"fixture_sprnig\""));
-  g_assert_nonnull(strstr(error->message, "did you mean \"fixture_spring\"?"));
+  g_assert_nonnull(strstr(error->message, "no contact model named 'fixture_sprnig'"));
+  g_assert_nonnull(strstr(error->message, "did you mean 'fixture_spring'?"));
   g_assert_nonnull(strstr(error->message, "known contact models: fixture_spring"));
   g_clear_error(&error);
 

@@ -155,7 +155,7 @@ scene_balls(HdemSim *sim, const HdemNode *list)
     b.material = s.material;
     b.cluster = -1;
     b.flags = s.fixed ? HDEM_BALL_FIX_VELOCITY | HDEM_BALL_FIX_SPIN : 0;
-    if (host->ball_add(sim, &b) < 0) return HDEM_ERROR;
+    if (host->ball_add(sim, &b) < 0) return host->error_at(sim, host->node_item(list, k));
   }
   return HDEM_OK;
 }
@@ -186,7 +186,7 @@ scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
     g.cluster = -1;
     memcpy(g.velocity, s.velocity, sizeof g.velocity);
     g.max_attempts = s.max_attempts;
-    if (host->generate(sim, &g) != HDEM_OK) return host->node_error(sim, item, "%s", "fill failed");
+    if (host->generate(sim, &g) != HDEM_OK) return host->error_at(sim, item);
     if (g.expand_factor > 1.0) {
       HdemBallView v = {sizeof v};
       host->ball_view(sim, &v);

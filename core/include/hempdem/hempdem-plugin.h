@@ -449,6 +449,9 @@ struct HdemHost {
   /* an error located at the node: FILE:LINE:COL: error: <path>: message */
   int (*node_error)(HdemSim *sim, const HdemNode *node, const char *fmt, ...)
       __attribute__((format(printf, 3, 4)));
+  /* locates the pending error of a failed host call (ball_add, generate,
+   * ...) at `node`; returns HDEM_ERROR */
+  int (*error_at)(HdemSim *sim, const HdemNode *node);
 
   /* clock */
   double (*time)(HdemSim *sim);     /* s */

@@ -1,0 +1,4 @@
+# expect: an experiment file is a map
+# at: 1:1
+- hempdem
+- 1

@@ -1,0 +1,5 @@
+# Plugins used only by tests (not installed, not on the default search path).
+test_plugin = shared_module('nan_injector', 'nan_injector.c',
+  name_prefix : '', include_directories : abi_inc, gnu_symbol_visibility : 'hidden',
+  install : false)
+test_plugin_dir = meson.current_build_dir()

@@ -1,0 +1,217 @@
+#!/usr/bin/env python3
+"""hempdem's command line: bad experiment files give located errors,
+--set and sweeps land where they should, and a run writes summary.json and
+results.h5 in the documented layout (DESIGN 3.3), with the physics right.
+
+Usage: test_cli.py HEMPDEM_EXECUTABLE (run by meson test)."""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+HEMPDEM = None
+TEST_PLUGINS = None
+HERE = os.path.dirname(os.path.abspath(__file__))
+CONFIGS = os.path.join(HERE, "configs")
+BASE = os.path.join(CONFIGS, "base.yaml")
+
+
+def hempdem(*args, cwd=None):
+    return subprocess.run([HEMPDEM, *args], capture_output=True, text=True, cwd=cwd, timeout=600)
+
+
+class BadConfigs(unittest.TestCase):
+    """Each file in configs/bad names the message and location it must give."""
+
+    def test_corpus(self):
+        bad = os.path.join(CONFIGS, "bad")
+        files = sorted(f for f in os.listdir(bad) if f.endswith(".yaml"))
+        self.assertGreaterEqual(len(files), 20)
+        for name in files:
+            path = os.path.join(bad, name)
+            with open(path) as f:
+                head = f.read().splitlines()[:2]
+            expect = head[0].split("# expect:", 1)[1].strip()
+            at = head[1].split("# at:", 1)[1].strip()
+            with self.subTest(file=name):
+                r = hempdem("check", path)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(expect, r.stderr)
+                self.assertNotIn("Segmentation", r.stderr)
+                if at:
+                    self.assertIn(f"{path}:{at}", r.stderr)
+                    self.assertRegex(r.stderr, re.escape(path) + r":\d+:\d+: error: ")
+
+    def test_valid_base(self):
+        r = hempdem("check", BASE)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("ok", r.stderr)
+
+    def test_set_bad_value_located_on_command_line(self):
+        r = hempdem("check", BASE, "--set", "solver.damping.local=2")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("<--set>:1:", r.stderr)
+        self.assertIn("solver.damping.local", r.stderr)
+
+    def test_set_bad_path(self):
+        r = hempdem("check", BASE, "--set", "contacts[5].model=linear")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("contacts", r.stderr)
+
+
+class Runs(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_ok(self, *args):
+        r = hempdem("run", "--quiet", *args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r
+
+    def test_outputs_layout_and_rest_force(self):
+        """A settled ball's floor force equals its weight; the files follow DESIGN 3.3."""
+        out = os.path.join(self.out, "run")
+        self.run_ok(BASE, "--out", out,
+                    "--set", "solver.duration=0.3 s",
+                    "--set", "output.snapshot_every=0.1 s",
+                    "--set", 'histories=[{name: fz, quantity: wall.force, wall: floor, component: z},'
+                             ' {name: x0, quantity: ball.position, id: 0}, '
+                             '{name: ek, quantity: energy.kinetic}]')
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        for key in ("hempdem", "name", "machine", "status", "steps", "timestep_s",
+                    "simulated_time_s", "wall_time_s", "threads", "balls", "bonds",
+                    "contacts_final", "results", "histories", "warnings"):
+            self.assertIn(key, s)
+        self.assertEqual(s["status"], "completed")
+        self.assertEqual(s["machine"], "scene")
+        self.assertEqual(s["balls"], 1)
+        self.assertAlmostEqual(s["simulated_time_s"], 0.3, delta=2 * s["timestep_s"])
+        for h in ("fz", "x0.x", "x0.y", "x0.z", "ek"):
+            self.assertIn(h, s["histories"])
+            for k in ("unit", "last", "min", "max"):
+                self.assertIn(k, s["histories"][h])
+        self.assertEqual(s["histories"]["fz"]["unit"], "N")
+        mass = 1480 * 4 / 3 * np.pi * 1e-3 ** 3
+        # force of the ball on the floor: its weight, downwards
+        self.assertAlmostEqual(s["histories"]["fz"]["last"] / (-mass * 9.81), 1.0, delta=1e-3)
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            fz = f["histories/fz"]
+            self.assertEqual(fz.dtype, np.float64)
+            self.assertEqual(fz.shape[1], 2)
+            self.assertEqual(fz.attrs["unit"], "N")
+            self.assertAlmostEqual(fz[-1, 1], s["histories"]["fz"]["last"])
+            self.assertTrue(np.all(np.diff(fz[:, 0]) > 0))
+            self.assertEqual(fz.shape[0], s["histories"]["fz"]["samples"])
+            snaps = sorted(f["snapshots"].keys())
+            self.assertEqual(snaps[:3], ["000000", "000001", "000002"])
+            g = f["snapshots/000001"]
+            self.assertAlmostEqual(g.attrs["time"], 0.1, delta=2 * s["timestep_s"])
+            for name, shape, kind in (("id", (1,), "i"), ("position", (1, 3), "f"),
+                                      ("velocity", (1, 3), "f"),
+                                      ("angular_velocity", (1, 3), "f"), ("radius", (1,), "f"),
+                                      ("material", (1,), "i"), ("cluster", (1,), "i")):
+                self.assertEqual(g[name].shape, shape, name)
+                self.assertEqual(g[name].dtype.kind, kind, name)
+            self.assertEqual(g["cluster"][0], -1)
+            self.assertEqual(g["material"].dtype, np.int32)
+            self.assertAlmostEqual(g["radius"][0], 1e-3)
+            self.assertIn("hempdem: 1", f["config"].attrs["yaml"])
+            self.assertIn("0.3 s", f["config"].attrs["yaml"])  # the --set landed
+            self.assertIn("floor", f["walls"])
+
+    def test_set_overrides_land(self):
+        out = os.path.join(self.out, "set")
+        self.run_ok(BASE, "--out", out, "--set", "contacts[1].params.kn=1e5",
+                    "--set", "machine.params.balls[0].radius=2 mm", "--set", "name=renamed")
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(s["name"], "renamed")
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            y = f["config"].attrs["yaml"]
+            snap = f["snapshots"][sorted(f["snapshots"].keys())[-1]]
+            self.assertAlmostEqual(snap["radius"][0], 2e-3)
+        self.assertIn("1e5", y)
+
+    def test_sweep_members(self):
+        """2 x 3 values give 6 members, first path slowest, each its own directory."""
+        out = os.path.join(self.out, "sweep")
+        self.run_ok(BASE, "--out", out, "--set", "solver.duration=0.002 s",
+                    "--set", 'sweep={"machine.params.balls[0].radius": [1 mm, 1.5 mm],'
+                             ' "solver.damping.local": [0.1, 0.5, 0.7]}')
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(len(s["members"]), 6)
+        combos = [(m["params"]["machine.params.balls[0].radius"],
+                   m["params"]["solver.damping.local"]) for m in s["members"]]
+        self.assertEqual(combos, [("1 mm", "0.1"), ("1 mm", "0.5"), ("1 mm", "0.7"),
+                                  ("1.5 mm", "0.1"), ("1.5 mm", "0.5"), ("1.5 mm", "0.7")])
+        for i, m in enumerate(s["members"]):
+            self.assertEqual(m["dir"], f"{i:03d}")
+            self.assertEqual(m["status"], "completed")
+            with h5py.File(os.path.join(out, m["dir"], "results.h5"), "r") as f:
+                snap = f["snapshots"][sorted(f["snapshots"].keys())[-1]]
+                self.assertAlmostEqual(snap["radius"][0], 1e-3 if i < 3 else 1.5e-3)
+
+    def test_nan_stops_run_and_keeps_data(self):
+        """A NaN in the state stops the run naming the ball and step, and the
+        histories written so far are kept (a test machine injects it)."""
+        out = os.path.join(self.out, "nan")
+        cfg = os.path.join(self.out, "nan.yaml")
+        with open(cfg, "w") as f:
+            f.write("hempdem: 1\n"
+                    "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m}}\n"
+                    "contacts: [{between: [a, a], model: linear}]\n"
+                    "solver: {duration: 1 s, gravity: [0, 0, -9.81]}\n"
+                    "machine: {plugin: nan_injector, params: {step: 500, material: a}}\n"
+                    "histories: [{name: vz, quantity: ball.velocity, id: 0, component: z}]\n"
+                    "output: {history_every: 10}\n")
+        r = hempdem("run", "--quiet", cfg, "--out", out, "--plugin-path", TEST_PLUGINS)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertRegex(r.stderr, r"non-finite velocity of ball id 0 .* at step 500")
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(s["status"], "failed")
+        self.assertIn("ball id 0", s["error"])
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            vz = f["histories/vz"][:]
+        self.assertEqual(vz.shape, (51, 2))  # steps 0, 10, ..., 500
+        # free fall until then: vz = -g t
+        self.assertAlmostEqual(vz[-1, 1] / (-9.81 * vz[-1, 0]), 1.0, places=9)
+
+    def test_cli_basics(self):
+        r = hempdem("--version")
+        self.assertEqual(r.returncode, 0)
+        self.assertRegex(r.stdout, r"hempdem \d+\.\d+\.\d+ \(plugin ABI 1\.\d+\)")
+        r = hempdem("--help")
+        self.assertEqual(r.returncode, 0)
+        for cmd in ("run", "check", "plugins", "describe"):
+            self.assertIn(cmd, r.stdout)
+        r = hempdem("plugins")
+        self.assertEqual(r.returncode, 0)
+        self.assertRegex(r.stdout, r"linear\s+contact model")
+        self.assertRegex(r.stdout, r"scene\s+machine")
+        r = hempdem("describe", "linear")
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("N/m", r.stdout)
+        r = hempdem("describe", "lineer")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("did you mean 'linear'", r.stderr)
+        r = hempdem("frobnicate")
+        self.assertEqual(r.returncode, 2)
+
+
+if __name__ == "__main__":
+    HEMPDEM = os.path.abspath(sys.argv.pop(1))
+    TEST_PLUGINS = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
