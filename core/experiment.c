@@ -452,7 +452,9 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
                   path);
       ok = FALSE;
     }
+    sim->at_rest = TRUE;
     ok = ok && hdem_sim_forces(sim, error);
+    sim->at_rest = FALSE;
   }
   hdem_params_clear(top_table, &top);
   if (!ok) {

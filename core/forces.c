@@ -109,7 +109,7 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *li
   if (!moments) b->mix = b->miy = b->miz = b->mjx = b->mjy = b->mjz = NULL;
   if (!sim->want_energy) b->energy = NULL;
   memset(bb->status, 0, sizeof(int32_t) * n);
-  b->dt = sim->dt;
+  b->dt = sim->at_rest ? 0.0 : sim->dt;
   b->time = sim->time;
   m->cls->compute(m->self, b);
   b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;

@@ -3,7 +3,11 @@
 
 #include <math.h>
 
-G_DEFINE_QUARK(hdem - geometry - error - quark, hdem_geometry_error)
+GQuark
+hdem_geometry_error_quark(void)
+{
+  return g_quark_from_static_string("hdem-geometry-error-quark");
+}
 
 static inline double
 dot3(const double a[3], const double b[3])

@@ -181,13 +181,17 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   Schedule hist = {sim->output.history_every, 0.0};
   Schedule snap = {sim->output.snapshot_every, 0.0};
   int snapshots = 0;
+  gint64 snapshot_at = -1; /* step of the last snapshot */
   gint64 last_flush = g_get_monotonic_time(), last_progress = 0;
   gint64 sampled_at = -1;
   if (ok && schedule_due(&hist, 0, 0.0, sim->dt)) {
     ok = hdem_histories_sample(sim, &e);
     sampled_at = 0;
   }
-  if (ok && schedule_due(&snap, 0, 0.0, sim->dt)) ok = hdem_snapshot_write(sim, res, snapshots++, &e);
+  if (ok && schedule_due(&snap, 0, 0.0, sim->dt)) {
+    ok = hdem_snapshot_write(sim, res, snapshots++, &e);
+    snapshot_at = 0;
+  }
   while (ok && !finished(sim, &e)) {
     sim->want_energy = schedule_next_due(&hist, sim->step, sim->time, sim->dt);
     ok = hdem_sim_step(sim, &e);
@@ -195,8 +199,10 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
       ok = hdem_histories_sample(sim, &e);
       sampled_at = sim->step;
     }
-    if (ok && schedule_due(&snap, sim->step, sim->time, sim->dt))
+    if (ok && schedule_due(&snap, sim->step, sim->time, sim->dt)) {
       ok = hdem_snapshot_write(sim, res, snapshots++, &e);
+      snapshot_at = sim->step;
+    }
     gint64 now = g_get_monotonic_time();
     if (ok && now - last_flush > 2 * G_USEC_PER_SEC) {
       ok = hdem_histories_flush(sim, res, &e);
@@ -225,7 +231,8 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   GError *fe = NULL;
   if (res) {
     gboolean flushed = hdem_histories_flush(sim, res, &fe) &&
-                       (!run_ok || hdem_snapshot_write(sim, res, snapshots++, &fe));
+                       (!run_ok || snapshot_at == sim->step ||
+                        hdem_snapshot_write(sim, res, snapshots++, &fe));
     for (guint k = 0; flushed && k < sim->results->len; k++) {
       const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
       flushed = hdem_results_summary(res, r->name, r->value, r->unit, &fe);

@@ -272,40 +272,33 @@ hdem_sim_update_timestep(HdemSim *sim, GError **error)
 /* ---------------- integration ---------------- */
 
 /* Damped half kick: v += h (F + Fd) / m with Fd = -alpha |F| sign(v) per
- * component (PFC local damping), likewise for spin. Returns FALSE when a
- * velocity is not finite. */
+ * component (PFC local damping), likewise for spin. Branch-free so the loop
+ * vectorises. Returns FALSE when a velocity is not finite. */
 static gboolean
 kick(HdemSim *sim, double h)
 {
   HdemBalls *B = &sim->balls;
-  double alpha = sim->damping, work = 0.0;
-  gboolean finite = TRUE;
+  double alpha = sim->damping, work = 0.0, poison = 0.0;
   for (gint64 i = 0; i < B->n; i++) {
     uint32_t fl = B->flags[i];
-    if (!(fl & HDEM_BALL_FIX_VELOCITY)) {
-      double inv = h / B->mass[i];
-      for (int k = 0; k < 3; k++) {
-        double F = B->f[i][k], v = B->v[i][k];
-        double Fd = alpha > 0.0 && v != 0.0 ? -alpha * fabs(F) * (v > 0 ? 1.0 : -1.0) : 0.0;
-        double vn = v + (F + Fd) * inv;
-        work += Fd * 0.5 * (v + vn) * h;
-        B->v[i][k] = vn;
-      }
+    double lin = (fl & HDEM_BALL_FIX_VELOCITY) ? 0.0 : h / B->mass[i];
+    double rot = (fl & HDEM_BALL_FIX_SPIN) ? 0.0 : h / B->inertia[i];
+    for (int k = 0; k < 3; k++) {
+      double F = B->f[i][k], v = B->v[i][k];
+      double Fd = -alpha * fabs(F) * (double)((v > 0) - (v < 0));
+      double vn = v + (F + Fd) * lin;
+      work += Fd * 0.5 * (v + vn) * h * (lin != 0.0);
+      B->v[i][k] = vn;
+      double T = B->t[i][k], w = B->w[i][k];
+      double Td = -alpha * fabs(T) * (double)((w > 0) - (w < 0));
+      double wn = w + (T + Td) * rot;
+      work += Td * 0.5 * (w + wn) * h * (rot != 0.0);
+      B->w[i][k] = wn;
+      poison += (vn - vn) + (wn - wn); /* NaN once anything is not finite */
     }
-    if (!(fl & HDEM_BALL_FIX_SPIN)) {
-      double inv = h / B->inertia[i];
-      for (int k = 0; k < 3; k++) {
-        double T = B->t[i][k], w = B->w[i][k];
-        double Td = alpha > 0.0 && w != 0.0 ? -alpha * fabs(T) * (w > 0 ? 1.0 : -1.0) : 0.0;
-        double wn = w + (T + Td) * inv;
-        work += Td * 0.5 * (w + wn) * h;
-        B->w[i][k] = wn;
-      }
-    }
-    finite &= isfinite(B->v[i][0] + B->v[i][1] + B->v[i][2] + B->w[i][0] + B->w[i][1] + B->w[i][2]);
   }
   sim->e_damping -= work;
-  return finite;
+  return !isnan(poison);
 }
 
 static void

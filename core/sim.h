@@ -145,6 +145,8 @@ struct HdemSim {
   double e_strain;             /* J stored in contacts at the last energy evaluation */
   double e_bond;               /* J stored in bonds at the last energy evaluation */
   gboolean want_energy;        /* the current evaluation must compute strain energy */
+  gboolean at_rest;            /* evaluation of the initial state: no time has passed, so
+                                  models see dt = 0 (no history increment) */
   gint64 overlap_warnings;     /* contact-evaluations beyond max_overlap_warn */
   double worst_overlap_ratio;  /* largest overlap ratio seen in the run */
   double worst_overlap_time;   /* when it was seen (s) */

@@ -43,6 +43,8 @@ test_normal_impact(void)
   }
   g_assert_false(isnan(t_in));
   g_assert_false(isnan(t_out));
+  g_test_message("contact duration %.6g s, analytic %.6g s (%.2e); exit speeds %.7g, %.7g m/s",
+                 t_out - t_in, tc, rel(t_out - t_in, tc), -sim->balls.v[0][0], sim->balls.v[1][0]);
   g_assert_cmpfloat(rel(t_out - t_in, tc), <, 0.01);
   g_assert_cmpfloat(rel(-sim->balls.v[0][0], 0.5), <, 1e-3);
   g_assert_cmpfloat(rel(sim->balls.v[1][0], 0.5), <, 1e-3);
@@ -71,6 +73,7 @@ test_rest_on_plane(void)
     test_step(sim, 200000);
     double sink = R - sim->balls.x[0][2];
     double expect = ball_mass(R) * 9.81 / K[c];
+    g_test_message("case %d: sink %.6g m, m g / K = %.6g m (%.2e)", c, sink, expect, rel(sink, expect));
     g_assert_cmpfloat(rel(sink, expect), <, 1e-4);
     g_assert_cmpfloat(fabs(sim->balls.v[0][2]), <, 1e-6);
     hdem_sim_free(sim);
@@ -101,8 +104,12 @@ test_sliding(void)
   double t_slip = 2 * v0 / (7 * mu * 9.81); /* slip ends: rolling begins */
   while (sim->time - t0 < 0.5 * t_slip) test_step(sim, 1);
   double decel = (v0 - sim->balls.v[0][0]) / (sim->time - t0);
+  g_test_message("slip deceleration %.6g m/s^2, mu g = %.6g (%.2e)", decel, mu * 9.81,
+                 rel(decel, mu * 9.81));
   g_assert_cmpfloat(rel(decel, mu * 9.81), <, 0.01);
   while (sim->time - t0 < 3 * t_slip) test_step(sim, 1);
+  g_test_message("rolling speed %.6g m/s, 5/7 v0 = %.6g (%.2e)", sim->balls.v[0][0], 5.0 / 7.0 * v0,
+                 rel(sim->balls.v[0][0], 5.0 / 7.0 * v0));
   g_assert_cmpfloat(rel(sim->balls.v[0][0], 5.0 / 7.0 * v0), <, 0.01);
   /* rolling without slip: v = w R */
   g_assert_cmpfloat(rel(sim->balls.w[0][1] * R, sim->balls.v[0][0]), <, 0.01);
@@ -181,9 +188,16 @@ test_shear_history_rebuild(void)
       test_step(sim, 1);
       trace[run][s] = sim->balls.f[1][1];
     }
-    /* ball 1 moved 0.01 m/s * t sideways; stuck contact, ks in series: 2e4 */
+    /* ball 1 moved 0.01 m/s * t sideways; stuck contact, ks in series: 2e4 N/m */
     double slide = 0.01 * sim->time;
-    g_assert_cmpfloat(rel(-trace[run][399], 2e4 * slide), <, 0.01);
+    const double *x0 = sim->balls.x[0], *x1 = sim->balls.x[1], *f = sim->balls.f[1];
+    double n[3], d = 0, fn = 0, ft2 = 0;
+    for (int k = 0; k < 3; k++) d += (x1[k] - x0[k]) * (x1[k] - x0[k]);
+    for (int k = 0; k < 3; k++) n[k] = (x1[k] - x0[k]) / sqrt(d), fn += f[k] * n[k];
+    for (int k = 0; k < 3; k++) ft2 += (f[k] - fn * n[k]) * (f[k] - fn * n[k]);
+    g_test_message("run %d: tangential force %.7g N, ks u = %.7g N, rebuilds %" G_GINT64_FORMAT,
+                   run, sqrt(ft2), 2e4 * slide, sim->nb.builds);
+    g_assert_cmpfloat(rel(sqrt(ft2), 2e4 * slide), <, 1e-3);
     if (run == 1) g_assert_cmpint(sim->nb.builds, >, 100);
     else g_assert_cmpint(sim->nb.builds, ==, 1);
     hdem_sim_free(sim);
