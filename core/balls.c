@@ -71,7 +71,7 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
   return i;
 }
 
-#define MOVE(field) b->field[k] = b->field[i]
+#define MOVE(field)  b->field[k] = b->field[i]
 #define MOVE3(field) memcpy(b->field[k], b->field[i], sizeof b->field[i])
 
 void

@@ -7,23 +7,23 @@
 G_BEGIN_DECLS
 
 typedef struct {
-  gint64 n;              /* balls in use */
-  gint64 cap;            /* allocated length of every array */
-  gint64 next_id;        /* id given to the next ball added */
-  int64_t *id;           /* stable id, never reused within a run */
-  double (*x)[3];        /* position (m) */
-  double (*v)[3];        /* velocity (m/s) */
-  double (*w)[3];        /* angular velocity (rad/s) */
-  double (*f)[3];        /* force of the last evaluation: contacts, bonds, gravity (N) */
-  double (*t)[3];        /* moment of the last evaluation (N m) */
-  double *radius;        /* m */
-  double *mass;          /* kg */
-  double *inertia;       /* moment of inertia about the centre (kg m^2) */
-  int32_t *material;     /* index into the material table */
-  int64_t *cluster;      /* cluster id, -1 for a free ball */
-  uint32_t *flags;       /* HDEM_BALL_* */
-  gboolean *doomed;      /* marked by ball_remove, swept at the end of the step */
-  gint64 n_doomed;       /* balls marked for removal */
+  gint64 n;          /* balls in use */
+  gint64 cap;        /* allocated length of every array */
+  gint64 next_id;    /* id given to the next ball added */
+  int64_t *id;       /* stable id, never reused within a run */
+  double (*x)[3];    /* position (m) */
+  double (*v)[3];    /* velocity (m/s) */
+  double (*w)[3];    /* angular velocity (rad/s) */
+  double (*f)[3];    /* force of the last evaluation: contacts, bonds, gravity (N) */
+  double (*t)[3];    /* moment of the last evaluation (N m) */
+  double *radius;    /* m */
+  double *mass;      /* kg */
+  double *inertia;   /* moment of inertia about the centre (kg m^2) */
+  int32_t *material; /* index into the material table */
+  int64_t *cluster;  /* cluster id, -1 for a free ball */
+  uint32_t *flags;   /* HDEM_BALL_* */
+  gboolean *doomed;  /* marked by ball_remove, swept at the end of the step */
+  gint64 n_doomed;   /* balls marked for removal */
 } HdemBalls;
 
 void hdem_balls_init(HdemBalls *b);

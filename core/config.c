@@ -206,8 +206,8 @@ hdem_node_set_error(GError **error, const HdemNode *node, const char *fmt, ...)
   g_free(path);
 }
 
-static const char *
-config_kind_name(HdemNodeKind kind)
+const char *
+hdem_node_kind_name(HdemNodeKind kind)
 {
   switch (kind) {
     case HDEM_NODE_NULL:
@@ -336,7 +336,7 @@ config_attach(ConfigLoader *ld, HdemNode *node, GError **error)
     char *path = hdem_node_path(parent);
     if (node->kind != HDEM_NODE_SCALAR) {
       config_error_at(error, HDEM_CONFIG_ERROR_INVALID, node->file, node->line, node->col, path,
-                      "map keys must be scalars, got %s", config_kind_name(node->kind));
+                      "map keys must be scalars, got %s", hdem_node_kind_name(node->kind));
       g_free(path);
       hdem_node_free(node);
       return FALSE;
@@ -891,7 +891,8 @@ config_walk(HdemNode *root, const char *path, GArray *segs, HdemNode *value,
         else
           config_error_at(error, HDEM_CONFIG_ERROR_INVALID, place->file, place->line, col, label,
                           "cannot index %s with [%u]: it is %s (at %s:%d:%d), not a list", where,
-                          seg->index, config_kind_name(cur->kind), cur->file, cur->line, cur->col);
+                          seg->index, hdem_node_kind_name(cur->kind), cur->file, cur->line,
+                          cur->col);
         g_free(where);
         return FALSE;
       }
@@ -919,7 +920,7 @@ config_walk(HdemNode *root, const char *path, GArray *segs, HdemNode *value,
       if (cur != NULL && cur->kind != HDEM_NODE_MAP && cur->kind != HDEM_NODE_NULL) {
         config_error_at(error, HDEM_CONFIG_ERROR_INVALID, place->file, place->line, col, label,
                         "cannot set key '%s' in %s: it is %s (at %s:%d:%d), not a map", seg->key,
-                        where, config_kind_name(cur->kind), cur->file, cur->line, cur->col);
+                        where, hdem_node_kind_name(cur->kind), cur->file, cur->line, cur->col);
         g_free(where);
         return FALSE;
       }
@@ -1042,7 +1043,7 @@ hdem_sweep_expand(const HdemNode *root, GError **error)
   }
   if (sweep->kind != HDEM_NODE_MAP) {
     hdem_node_set_error(error, sweep, "expected a map of dotted path -> list of values, got %s",
-                        config_kind_name(sweep->kind));
+                        hdem_node_kind_name(sweep->kind));
     g_ptr_array_free(members, TRUE);
     return NULL;
   }
@@ -1053,7 +1054,7 @@ hdem_sweep_expand(const HdemNode *root, GError **error)
     if (list->kind != HDEM_NODE_SEQ || list->items->len == 0) {
       hdem_node_set_error(error, list, "expected a non-empty list of values to sweep, got %s",
                           list->kind == HDEM_NODE_SEQ ? "an empty list"
-                                                      : config_kind_name(list->kind));
+                                                      : hdem_node_kind_name(list->kind));
       g_ptr_array_free(members, TRUE);
       return NULL;
     }

@@ -67,6 +67,9 @@ char *hdem_node_where(const HdemNode *node);
 void hdem_node_set_error(GError **error, const HdemNode *node, const char *fmt, ...)
     G_GNUC_PRINTF(3, 4);
 
+/* "a list", "a map", "a scalar", "an empty value (null)". */
+const char *hdem_node_kind_name(HdemNodeKind kind);
+
 /* Emits the tree as YAML (for /config in results.h5): block style, short lists
  * of scalars in flow style, quoted scalars double-quoted, comments and
  * locations lost. hdem_config_load_string reads it back into an equal tree. */

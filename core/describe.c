@@ -28,9 +28,9 @@ hdem_list_plugins(const HdemRegistry *reg)
       char abi[16];
       g_snprintf(abi, sizeof abi, "%u.%u", pl->abi_major, pl->abi_minor);
       printf("%-22s %-15s %-9s %-5s %s\n", cls->name,
-             cls->kind == HDEM_CLASS_MACHINE ? "machine" : (cls->model->flags & HDEM_MODEL_BOND)
-                                                               ? "bond model"
-                                                               : "contact model",
+             cls->kind == HDEM_CLASS_MACHINE         ? "machine"
+             : (cls->model->flags & HDEM_MODEL_BOND) ? "bond model"
+                                                     : "contact model",
              pl->version, abi, pl->path);
     }
   }
@@ -51,10 +51,14 @@ range_text(const HdemParam *p)
   const char *lo = (p->flags & HDEM_PARAM_MIN_EXCLUSIVE) || isinf(p->min) ? "(" : "[";
   const char *hi = (p->flags & HDEM_PARAM_MAX_EXCLUSIVE) || isinf(p->max) ? ")" : "]";
   char a[32], b[32];
-  if (isinf(p->min)) g_strlcpy(a, "-inf", sizeof a);
-  else g_snprintf(a, sizeof a, "%g", p->min);
-  if (isinf(p->max)) g_strlcpy(b, "inf", sizeof b);
-  else g_snprintf(b, sizeof b, "%g", p->max);
+  if (isinf(p->min))
+    g_strlcpy(a, "-inf", sizeof a);
+  else
+    g_snprintf(a, sizeof a, "%g", p->min);
+  if (isinf(p->max))
+    g_strlcpy(b, "inf", sizeof b);
+  else
+    g_snprintf(b, sizeof b, "%g", p->max);
   return g_strdup_printf("%s%s, %s%s", lo, a, b, hi);
 }
 
@@ -70,7 +74,9 @@ print_table(const char *title, const HdemParam *table, gboolean markdown)
   for (const HdemParam *p = table; p->name; p++) {
     char *type = hdem_param_describe_type(p);
     char *range = range_text(p);
-    const char *def = !p->def ? "required" : strcmp(p->def, HDEM_OPTIONAL) == 0 ? "optional" : p->def;
+    const char *def = !p->def                              ? "required"
+                      : strcmp(p->def, HDEM_OPTIONAL) == 0 ? "optional"
+                                                           : p->def;
     if (markdown)
       printf("| `%s` | %s | %s | %s | %s |\n", p->name, type, def, range, p->doc ? p->doc : "");
     else
@@ -98,17 +104,17 @@ hdem_describe(const HdemRegistry *reg, const char *name, gboolean markdown)
   }
   gboolean machine = cls->kind == HDEM_CLASS_MACHINE;
   const char *desc = machine ? cls->machine->description : cls->model->description;
-  const char *kind = machine ? "machine"
+  const char *kind = machine                                 ? "machine"
                      : (cls->model->flags & HDEM_MODEL_BOND) ? "bond model"
-                                                              : "contact model";
+                                                             : "contact model";
   if (markdown)
     printf("## `%s` (%s)\n\n%s\n\nPlugin `%s` %s.\n", cls->name, kind, desc ? desc : "",
            cls->plugin->name, cls->plugin->version);
   else
     printf("%s (%s, plugin %s %s, %s)\n  %s\n", cls->name, kind, cls->plugin->name,
            cls->plugin->version, cls->plugin->path, desc ? desc : "");
-  print_table(machine ? "machine.params" : "params", machine ? cls->machine->params : cls->model->params,
-              markdown);
+  print_table(machine ? "machine.params" : "params",
+              machine ? cls->machine->params : cls->model->params, markdown);
   if (!machine) {
     print_table("material keys it adds", cls->model->material_keys, markdown);
     const HdemContactModelClass *mc = cls->model;

@@ -21,27 +21,27 @@ typedef struct {
 
 #define T(f) offsetof(TopLevel, f)
 static const HdemParam top_table[] = {
-  {"hempdem", HDEM_PARAM_INT, T(hempdem), NULL, REQ, 0, 0, 0,
-   "schema version of the experiment file; this hempdem reads 1"},
-  {"name", HDEM_PARAM_STRING, T(name), NULL, OPT, 0, 0, 0,
-   "name of the experiment (default: the file name)"},
-  {"seed", HDEM_PARAM_INT, T(seed), NULL, "1", 0, 9007199254740992.0, 0,
-   "seed every random choice derives from"},
-  {"plugins", HDEM_PARAM_NODE, T(plugins), NULL, OPT, 0, 0, 0,
-   "list of extra plugin directories, relative to this file"},
-  {"materials", HDEM_PARAM_NODE, T(materials), NULL, OPT, 0, 0, 0,
-   "map of material name -> microproperties"},
-  {"contacts", HDEM_PARAM_NODE, T(contacts), NULL, OPT, 0, 0, 0,
-   "list of {between: [a, b], model, params}; the first match wins"},
-  {"bonds", HDEM_PARAM_NODE, T(bonds), NULL, OPT, 0, 0, 0,
-   "map of bond type name -> {model, params}"},
-  {"solver", HDEM_PARAM_NODE, T(solver), NULL, OPT, 0, 0, 0, "time step, damping, gravity"},
-  {"machine", HDEM_PARAM_NODE, T(machine), NULL, REQ, 0, 0, 0, "{plugin, params}"},
-  {"histories", HDEM_PARAM_NODE, T(histories), NULL, OPT, 0, 0, 0, "extra quantities to record"},
-  {"output", HDEM_PARAM_NODE, T(output), NULL, OPT, 0, 0, 0, "where and how often to write"},
-  {"sweep", HDEM_PARAM_NODE, T(sweep), NULL, OPT, 0, 0, 0,
-   "map of dotted path -> list of values: one run per combination"},
-  {NULL}};
+    {"hempdem", HDEM_PARAM_INT, T(hempdem), NULL, REQ, 0, 0, 0,
+     "schema version of the experiment file; this hempdem reads 1"},
+    {"name", HDEM_PARAM_STRING, T(name), NULL, OPT, 0, 0, 0,
+     "name of the experiment (default: the file name)"},
+    {"seed", HDEM_PARAM_INT, T(seed), NULL, "1", 0, 9007199254740992.0, 0,
+     "seed every random choice derives from"},
+    {"plugins", HDEM_PARAM_NODE, T(plugins), NULL, OPT, 0, 0, 0,
+     "list of extra plugin directories, relative to this file"},
+    {"materials", HDEM_PARAM_NODE, T(materials), NULL, OPT, 0, 0, 0,
+     "map of material name -> microproperties"},
+    {"contacts", HDEM_PARAM_NODE, T(contacts), NULL, OPT, 0, 0, 0,
+     "list of {between: [a, b], model, params}; the first match wins"},
+    {"bonds", HDEM_PARAM_NODE, T(bonds), NULL, OPT, 0, 0, 0,
+     "map of bond type name -> {model, params}"},
+    {"solver", HDEM_PARAM_NODE, T(solver), NULL, OPT, 0, 0, 0, "time step, damping, gravity"},
+    {"machine", HDEM_PARAM_NODE, T(machine), NULL, REQ, 0, 0, 0, "{plugin, params}"},
+    {"histories", HDEM_PARAM_NODE, T(histories), NULL, OPT, 0, 0, 0, "extra quantities to record"},
+    {"output", HDEM_PARAM_NODE, T(output), NULL, OPT, 0, 0, 0, "where and how often to write"},
+    {"sweep", HDEM_PARAM_NODE, T(sweep), NULL, OPT, 0, 0, 0,
+     "map of dotted path -> list of values: one run per combination"},
+    {NULL}};
 
 typedef struct {
   const HdemNode *timestep;
@@ -56,31 +56,31 @@ typedef struct {
 
 #define S(f) offsetof(Solver, f)
 static const HdemParam solver_table[] = {
-  {"timestep", HDEM_PARAM_NODE, S(timestep), NULL, "auto", 0, 0, 0,
-   "auto (safety x critical step) or a time such as \"2e-6 s\""},
-  {"safety", HDEM_PARAM_DOUBLE, S(safety), "1", "0.2", 0, 1, HDEM_PARAM_MIN_EXCLUSIVE,
-   "fraction of the critical time step used by timestep: auto"},
-  {"damping", HDEM_PARAM_NODE, S(damping), NULL, OPT, 0, 0, 0,
-   "{local: alpha}: PFC local damping coefficient (default 0: none)"},
-  {"gravity", HDEM_PARAM_VEC3, S(gravity), "m/s^2", "[0, 0, 0]", 0, 0, 0,
-   "gravitational acceleration"},
-  {"duration", HDEM_PARAM_DOUBLE, S(duration), "s", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "simulated time after which the run stops (machines may stop earlier)"},
-  {"skin", HDEM_PARAM_DOUBLE, S(skin), "m", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "Verlet skin of the neighbour lists (default: a quarter of the mean radius)"},
-  {"overlap_warning", HDEM_PARAM_DOUBLE, S(overlap_warning), "1", "0.1", 0, HUGE_VAL,
-   HDEM_PARAM_MIN_EXCLUSIVE, "overlap / radius above which the summary warns"},
-  {"max_steps", HDEM_PARAM_INT, S(max_steps), NULL, OPT, 1, 9.2e18, 0,
-   "upper bound on the number of steps"},
-  {NULL}};
+    {"timestep", HDEM_PARAM_NODE, S(timestep), NULL, "auto", 0, 0, 0,
+     "auto (safety x critical step) or a time such as \"2e-6 s\""},
+    {"safety", HDEM_PARAM_DOUBLE, S(safety), "1", "0.2", 0, 1, HDEM_PARAM_MIN_EXCLUSIVE,
+     "fraction of the critical time step used by timestep: auto"},
+    {"damping", HDEM_PARAM_NODE, S(damping), NULL, OPT, 0, 0, 0,
+     "{local: alpha}: PFC local damping coefficient (default 0: none)"},
+    {"gravity", HDEM_PARAM_VEC3, S(gravity), "m/s^2", "[0, 0, 0]", 0, 0, 0,
+     "gravitational acceleration"},
+    {"duration", HDEM_PARAM_DOUBLE, S(duration), "s", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "simulated time after which the run stops (machines may stop earlier)"},
+    {"skin", HDEM_PARAM_DOUBLE, S(skin), "m", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "Verlet skin of the neighbour lists (default: a quarter of the mean radius)"},
+    {"overlap_warning", HDEM_PARAM_DOUBLE, S(overlap_warning), "1", "0.1", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "overlap / radius above which the summary warns"},
+    {"max_steps", HDEM_PARAM_INT, S(max_steps), NULL, OPT, 1, 9.2e18, 0,
+     "upper bound on the number of steps"},
+    {NULL}};
 
 typedef struct {
   double local;
 } Damping;
 static const HdemParam damping_table[] = {
-  {"local", HDEM_PARAM_DOUBLE, 0, "1", "0", 0, 1, HDEM_PARAM_MAX_EXCLUSIVE,
-   "PFC local damping: F -= alpha |F| sign(v) per component"},
-  {NULL}};
+    {"local", HDEM_PARAM_DOUBLE, 0, "1", "0", 0, 1, HDEM_PARAM_MAX_EXCLUSIVE,
+     "PFC local damping: F -= alpha |F| sign(v) per component"},
+    {NULL}};
 
 typedef struct {
   const char *dir;
@@ -89,24 +89,24 @@ typedef struct {
 } Output;
 #define U(f) offsetof(Output, f)
 static const HdemParam output_table[] = {
-  {"dir", HDEM_PARAM_STRING, U(dir), NULL, OPT, 0, 0, 0,
-   "output directory (default out/<name>; --out overrides)"},
-  {"history_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(history_every), NULL, "100", 0, 0, 0,
-   "history sampling interval: steps (bare integer) or a time"},
-  {"snapshot_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(snapshot_every), NULL, OPT, 0, 0, 0,
-   "particle snapshot interval: steps or a time (default: none)"},
-  {NULL}};
+    {"dir", HDEM_PARAM_STRING, U(dir), NULL, OPT, 0, 0, 0,
+     "output directory (default out/<name>; --out overrides)"},
+    {"history_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(history_every), NULL, "100", 0, 0, 0,
+     "history sampling interval: steps (bare integer) or a time"},
+    {"snapshot_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(snapshot_every), NULL, OPT, 0, 0, 0,
+     "particle snapshot interval: steps or a time (default: none)"},
+    {NULL}};
 
 typedef struct {
   const char *plugin;
   const HdemNode *params;
 } Machine;
 static const HdemParam machine_table[] = {
-  {"plugin", HDEM_PARAM_STRING, offsetof(Machine, plugin), NULL, REQ, 0, 0, 0,
-   "machine class (hempdem plugins lists them)"},
-  {"params", HDEM_PARAM_NODE, offsetof(Machine, params), NULL, OPT, 0, 0, 0,
-   "the machine's parameters (hempdem describe MACHINE)"},
-  {NULL}};
+    {"plugin", HDEM_PARAM_STRING, offsetof(Machine, plugin), NULL, REQ, 0, 0, 0,
+     "machine class (hempdem plugins lists them)"},
+    {"params", HDEM_PARAM_NODE, offsetof(Machine, params), NULL, OPT, 0, 0, 0,
+     "the machine's parameters (hempdem describe MACHINE)"},
+    {NULL}};
 
 typedef struct {
   const HdemNode *between;
@@ -114,22 +114,22 @@ typedef struct {
   const HdemNode *params;
 } Contact;
 static const HdemParam contact_table[] = {
-  {"between", HDEM_PARAM_NODE, offsetof(Contact, between), NULL, REQ, 0, 0, 0,
-   "[material, material]; \"*\" matches any"},
-  {"model", HDEM_PARAM_STRING, offsetof(Contact, model), NULL, REQ, 0, 0, 0, "contact model"},
-  {"params", HDEM_PARAM_NODE, offsetof(Contact, params), NULL, OPT, 0, 0, 0,
-   "the model's parameters (hempdem describe MODEL)"},
-  {NULL}};
+    {"between", HDEM_PARAM_NODE, offsetof(Contact, between), NULL, REQ, 0, 0, 0,
+     "[material, material]; \"*\" matches any"},
+    {"model", HDEM_PARAM_STRING, offsetof(Contact, model), NULL, REQ, 0, 0, 0, "contact model"},
+    {"params", HDEM_PARAM_NODE, offsetof(Contact, params), NULL, OPT, 0, 0, 0,
+     "the model's parameters (hempdem describe MODEL)"},
+    {NULL}};
 
 typedef struct {
   const char *model;
   const HdemNode *params;
 } Bond;
 static const HdemParam bond_table[] = {
-  {"model", HDEM_PARAM_STRING, offsetof(Bond, model), NULL, REQ, 0, 0, 0, "bond model"},
-  {"params", HDEM_PARAM_NODE, offsetof(Bond, params), NULL, OPT, 0, 0, 0,
-   "the model's parameters (hempdem describe MODEL)"},
-  {NULL}};
+    {"model", HDEM_PARAM_STRING, offsetof(Bond, model), NULL, REQ, 0, 0, 0, "bond model"},
+    {"params", HDEM_PARAM_NODE, offsetof(Bond, params), NULL, OPT, 0, 0, 0,
+     "the model's parameters (hempdem describe MODEL)"},
+    {NULL}};
 
 static gboolean
 find_class(const HdemRegistry *reg, HdemClassKind kind, const char *name, const HdemNode *where,
@@ -164,9 +164,9 @@ read_between(HdemSim *sim, const HdemNode *node, gint32 out[2], GError **error)
               ? hdem_did_you_mean(item->text, (const char *const *)sim->materials.names,
                                   sim->materials.n)
               : NULL;
-      hdem_node_set_error(error, item, "unknown material '%s'%s%s%s",
-                          item->text ? item->text : "?", close ? ": did you mean '" : "",
-                          close ? close : "", close ? "'?" : " (define it under materials:)");
+      hdem_node_set_error(error, item, "unknown material '%s'%s%s%s", item->text ? item->text : "?",
+                          close ? ": did you mean '" : "", close ? close : "",
+                          close ? "'?" : " (define it under materials:)");
       return FALSE;
     }
   }
@@ -211,12 +211,13 @@ setup_models(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg, GError 
     Contact c = {0};
     if (!hdem_params_read(item, contact_table, &c, NULL, error)) return FALSE;
     const HdemClass *cls;
-    gboolean ok = find_class(reg, HDEM_CLASS_CONTACT_MODEL, c.model, hdem_node_lookup(item, "model"),
-                             &cls, error);
+    gboolean ok = find_class(reg, HDEM_CLASS_CONTACT_MODEL, c.model,
+                             hdem_node_lookup(item, "model"), &cls, error);
     if (ok && (cls->model->flags & HDEM_MODEL_BOND)) {
       hdem_node_set_error(error, hdem_node_lookup(item, "model"),
                           "'%s' is a bond model: declare it under bonds: and let a machine "
-                          "install it", c.model);
+                          "install it",
+                          c.model);
       ok = FALSE;
     }
     gint32 between[2];
@@ -244,8 +245,8 @@ setup_models(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg, GError 
     Bond b = {0};
     if (!hdem_params_read(item, bond_table, &b, NULL, error)) return FALSE;
     const HdemClass *cls;
-    gboolean ok = find_class(reg, HDEM_CLASS_CONTACT_MODEL, b.model, hdem_node_lookup(item, "model"),
-                             &cls, error);
+    gboolean ok = find_class(reg, HDEM_CLASS_CONTACT_MODEL, b.model,
+                             hdem_node_lookup(item, "model"), &cls, error);
     if (ok && !(cls->model->flags & HDEM_MODEL_BOND)) {
       hdem_node_set_error(error, hdem_node_lookup(item, "model"),
                           "'%s' is not a bond model: use it under contacts:", b.model);
@@ -263,8 +264,7 @@ setup_models(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg, GError 
 
 /* Material keys of every model class named in contacts: and bonds:. */
 static gboolean
-add_model_material_keys(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg,
-                        GError **error)
+add_model_material_keys(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg, GError **error)
 {
   const HdemNode *lists[2] = {top->contacts, top->bonds};
   for (int l = 0; l < 2; l++) {
@@ -275,7 +275,8 @@ add_model_material_keys(HdemSim *sim, const TopLevel *top, const HdemRegistry *r
       if (!model || model->kind != HDEM_NODE_SCALAR) continue; /* reported later */
       const HdemClass *cls;
       if (!find_class(reg, HDEM_CLASS_CONTACT_MODEL, model->text, model, &cls, error)) return FALSE;
-      if (cls->model->material_keys) hdem_materials_add_keys(&sim->materials, cls->model->material_keys);
+      if (cls->model->material_keys)
+        hdem_materials_add_keys(&sim->materials, cls->model->material_keys);
     }
   }
   return TRUE;
@@ -335,8 +336,8 @@ setup_machine(HdemSim *sim, const HdemNode *node, const HdemRegistry *reg, gbool
   Machine m = {0};
   if (!hdem_params_read(node, machine_table, &m, NULL, error)) return FALSE;
   const HdemClass *cls;
-  gboolean ok = find_class(reg, HDEM_CLASS_MACHINE, m.plugin, hdem_node_lookup(node, "plugin"), &cls,
-                           error);
+  gboolean ok =
+      find_class(reg, HDEM_CLASS_MACHINE, m.plugin, hdem_node_lookup(node, "plugin"), &cls, error);
   if (ok) {
     sim->machine_cls = cls->machine;
     sim->machine_params = g_malloc0(MAX(cls->machine->params_size, 1));

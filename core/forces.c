@@ -23,12 +23,16 @@ hdem_batch_new(const HdemModel *m)
   bb->store = g_new0(double, (gsize)(BATCH_ARRAYS + bb->n_hist) * HDEM_BATCH);
   double *s = bb->store;
 #define NEXT (s += HDEM_BATCH, s - HDEM_BATCH)
+  bb->nx = NEXT, bb->ny = NEXT, bb->nz = NEXT, bb->overlap = NEXT;
+  bb->vx = NEXT, bb->vy = NEXT, bb->vz = NEXT;
+  bb->wx = NEXT, bb->wy = NEXT, bb->wz = NEXT;
+  bb->ri = NEXT, bb->rj = NEXT, bb->mass_i = NEXT, bb->mass_j = NEXT;
   HdemContactBatch *b = &bb->b;
   b->struct_size = sizeof *b;
-  b->nx = NEXT, b->ny = NEXT, b->nz = NEXT, b->overlap = NEXT;
-  b->vx = NEXT, b->vy = NEXT, b->vz = NEXT;
-  b->wx = NEXT, b->wy = NEXT, b->wz = NEXT;
-  b->ri = NEXT, b->rj = NEXT, b->mass_i = NEXT, b->mass_j = NEXT;
+  b->nx = bb->nx, b->ny = bb->ny, b->nz = bb->nz, b->overlap = bb->overlap;
+  b->vx = bb->vx, b->vy = bb->vy, b->vz = bb->vz;
+  b->wx = bb->wx, b->wy = bb->wy, b->wz = bb->wz;
+  b->ri = bb->ri, b->rj = bb->rj, b->mass_i = bb->mass_i, b->mass_j = bb->mass_j;
   b->fx = NEXT, b->fy = NEXT, b->fz = NEXT;
   b->mix = NEXT, b->miy = NEXT, b->miz = NEXT;
   b->mjx = NEXT, b->mjy = NEXT, b->mjz = NEXT;
@@ -50,14 +54,13 @@ hdem_batch_free(HdemBatchBuf *bb)
   g_free(bb);
 }
 
-
 /* Per-evaluation sums, kept in a fixed order. */
 typedef struct {
   double energy;      /* J stored in contacts */
   double dissipation; /* J dissipated this step */
   gint64 contacts;
-  double max_ratio;   /* overlap / smaller radius */
-  gint64 over;        /* contacts above the warning ratio */
+  double max_ratio;    /* overlap / smaller radius */
+  gint64 over;         /* contacts above the warning ratio */
   gboolean unmodelled; /* a touching pair with no model */
   int32_t unmodelled_a, unmodelled_b;
 } ForceSums;
@@ -104,8 +107,8 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *li
     return;
   }
   gboolean moments = (m->cls->flags & HDEM_MODEL_MOMENTS) != 0;
-  double *mix = b->mix, *miy = b->miy, *miz = b->miz, *mjx = b->mjx, *mjy = b->mjy,
-         *mjz = b->mjz, *energy = b->energy;
+  double *mix = b->mix, *miy = b->miy, *miz = b->miz, *mjx = b->mjx, *mjy = b->mjy, *mjz = b->mjz,
+         *energy = b->energy;
   if (!moments) b->mix = b->miy = b->miz = b->mjx = b->mjy = b->mjz = NULL;
   if (!sim->want_energy) b->energy = NULL;
   memset(bb->status, 0, sizeof(int32_t) * n);
@@ -117,7 +120,8 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *li
 
   for (gsize c = 0; c < n; c++) {
     gint64 k = bb->entry[c];
-    for (guint f = 0; f < bb->n_hist; f++) list->hist[(gsize)f * list->cap + k] = bb->hist_cols[f][c];
+    for (guint f = 0; f < bb->n_hist; f++)
+      list->hist[(gsize)f * list->cap + k] = bb->hist_cols[f][c];
     double F[3] = {b->fx[c], b->fy[c], b->fz[c]};
     double nrm[3] = {b->nx[c], b->ny[c], b->nz[c]};
     /* n x F: the moment of F about ball i per unit lever arm */
@@ -182,6 +186,35 @@ note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
   if (ratio > sim->max_overlap_warn) sums->over++;
 }
 
+/* Mass a model sees: INFINITY for a ball whose velocity is prescribed. */
+static inline double
+ball_mass(const HdemBalls *B, gint64 i)
+{
+  return (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
+}
+
+/* Appends one contact (neighbour-list entry k of L; L = NULL: no history) to a
+ * model's batch. */
+static inline void
+batch_push(HdemBatchBuf *bb, const HdemPairList *L, gint64 k, int32_t pair, const double n[3],
+           double overlap, const double v[3], const double w[3], double ri, double rj, double mi,
+           double mj, double li, double lj)
+{
+  gsize c = bb->b.n++;
+  bb->entry[c] = k;
+  bb->li[c] = li;
+  bb->lj[c] = lj;
+  bb->pair[c] = pair;
+  bb->nx[c] = n[0], bb->ny[c] = n[1], bb->nz[c] = n[2];
+  bb->overlap[c] = overlap;
+  bb->vx[c] = v[0], bb->vy[c] = v[1], bb->vz[c] = v[2];
+  bb->wx[c] = w[0], bb->wy[c] = w[1], bb->wz[c] = w[2];
+  bb->ri[c] = ri, bb->rj[c] = rj;
+  bb->mass_i[c] = mi, bb->mass_j[c] = mj;
+  for (guint f = 0; f < bb->n_hist; f++)
+    bb->hist_cols[f][c] = L ? L->hist[(gsize)f * L->cap + k] : 0.0;
+}
+
 /* Ball-ball entries. */
 static void
 pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
@@ -221,31 +254,17 @@ pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
     const double *wi = B->w[i], *wj = B->w[j];
     /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
-    double wsx = li * wi[0] + lj * wj[0], wsy = li * wi[1] + lj * wj[1], wsz = li * wi[2] + lj * wj[2];
+    double wsx = li * wi[0] + lj * wj[0], wsy = li * wi[1] + lj * wj[1],
+           wsz = li * wi[2] + lj * wj[2];
+    double v[3] = {B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1],
+                   B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2],
+                   B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0]};
+    double w[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
     HdemBatchBuf *bb = sim->batch[model];
-    HdemContactBatch *b = &bb->b;
-    gsize c = b->n++;
-    bb->entry[c] = k;
-    bb->li[c] = li;
-    bb->lj[c] = lj;
-    bb->pair[c] = sim->ball_pair[mi * nmat + mj];
-    ((double *)b->nx)[c] = n[0];
-    ((double *)b->ny)[c] = n[1];
-    ((double *)b->nz)[c] = n[2];
-    ((double *)b->overlap)[c] = overlap;
-    ((double *)b->vx)[c] = B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1];
-    ((double *)b->vy)[c] = B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2];
-    ((double *)b->vz)[c] = B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0];
-    ((double *)b->wx)[c] = wi[0] - wj[0];
-    ((double *)b->wy)[c] = wi[1] - wj[1];
-    ((double *)b->wz)[c] = wi[2] - wj[2];
-    ((double *)b->ri)[c] = ri;
-    ((double *)b->rj)[c] = rj;
-    ((double *)b->mass_i)[c] = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
-    ((double *)b->mass_j)[c] = (B->flags[j] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[j];
-    for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = L->hist[(gsize)f * L->cap + k];
+    batch_push(bb, L, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj, ball_mass(B, i),
+               ball_mass(B, j), li, lj);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, MIN(ri, rj));
-    if (b->n == HDEM_BATCH)
+    if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->pair_f, FALSE, sums,
                   pass);
   }
@@ -293,32 +312,16 @@ walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     for (int a = 0; a < 3; a++) xc[a] = B->x[i][a] + li * n[a];
     hdem_walls_point_velocity(body, xc, vw);
     const double *wi = B->w[i];
+    double v[3] = {B->v[i][0] - vw[0] + li * (wi[1] * n[2] - wi[2] * n[1]),
+                   B->v[i][1] - vw[1] + li * (wi[2] * n[0] - wi[0] * n[2]),
+                   B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0])};
+    double w[3] = {wi[0] - body->w[0], wi[1] - body->w[1], wi[2] - body->w[2]};
     HdemBatchBuf *bb = sim->batch[model];
-    HdemContactBatch *b = &bb->b;
-    gsize c = b->n++;
-    bb->entry[c] = k;
-    bb->li[c] = li;
-    bb->lj[c] = 0.0;
-    bb->pair[c] = sim->wall_pair[mi * nmat + mw];
-    ((double *)b->nx)[c] = n[0];
-    ((double *)b->ny)[c] = n[1];
-    ((double *)b->nz)[c] = n[2];
-    ((double *)b->overlap)[c] = overlap;
-    ((double *)b->vx)[c] = B->v[i][0] - vw[0] + li * (wi[1] * n[2] - wi[2] * n[1]);
-    ((double *)b->vy)[c] = B->v[i][1] - vw[1] + li * (wi[2] * n[0] - wi[0] * n[2]);
-    ((double *)b->vz)[c] = B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0]);
-    ((double *)b->wx)[c] = wi[0] - body->w[0];
-    ((double *)b->wy)[c] = wi[1] - body->w[1];
-    ((double *)b->wz)[c] = wi[2] - body->w[2];
-    ((double *)b->ri)[c] = ri;
-    ((double *)b->rj)[c] = 0.0;
-    ((double *)b->mass_i)[c] = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
-    ((double *)b->mass_j)[c] = INFINITY;
-    for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = L->hist[(gsize)f * L->cap + k];
+    batch_push(bb, L, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0, ball_mass(B, i),
+               INFINITY, li, 0.0);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, ri);
-    if (b->n == HDEM_BATCH)
-      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->wall_f, TRUE, sums,
-                  pass);
+    if (bb->b.n == HDEM_BATCH)
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->wall_f, TRUE, sums, pass);
   }
   for (guint m = 0; m < sim->n_contact_models; m++)
     batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], L, sim->wall_f, TRUE, sums,
@@ -424,7 +427,8 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   if (sums.unmodelled && !sim->warned_unmodelled) {
     sim->warned_unmodelled = TRUE;
     const HdemMaterials *M = &sim->materials;
-    hdem_sim_warn(sim, "materials '%s' and '%s' touched at t=%g s but no `contacts:` entry covers "
+    hdem_sim_warn(sim,
+                  "materials '%s' and '%s' touched at t=%g s but no `contacts:` entry covers "
                   "that pair: they pass through each other",
                   sums.unmodelled_a >= 0 ? M->names[sums.unmodelled_a] : "?",
                   sums.unmodelled_b >= 0 ? M->names[sums.unmodelled_b] : "(wall without material)",
@@ -444,17 +448,10 @@ probe_one(HdemSim *sim, gint64 i, gint16 model, gint32 pair, gboolean wall, doub
   HdemBatchBuf *bb = sim->batch[model];
   HdemContactBatch *b = &bb->b;
   double r = B->radius[i];
-  ((double *)b->nx)[0] = 0, ((double *)b->ny)[0] = 0, ((double *)b->nz)[0] = 1;
-  ((double *)b->overlap)[0] = 0;
-  ((double *)b->vx)[0] = ((double *)b->vy)[0] = ((double *)b->vz)[0] = 0;
-  ((double *)b->wx)[0] = ((double *)b->wy)[0] = ((double *)b->wz)[0] = 0;
-  ((double *)b->ri)[0] = r;
-  ((double *)b->rj)[0] = wall ? 0.0 : r;
-  ((double *)b->mass_i)[0] = B->mass[i];
-  ((double *)b->mass_j)[0] = wall ? INFINITY : B->mass[i];
-  bb->pair[0] = pair;
-  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][0] = 0;
-  b->n = 1;
+  static const double up[3] = {0, 0, 1}, zero[3] = {0, 0, 0};
+  b->n = 0;
+  batch_push(bb, NULL, 0, pair, up, 0.0, zero, zero, r, wall ? 0.0 : r, B->mass[i],
+             wall ? INFINITY : B->mass[i], r, wall ? 0.0 : r);
   m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
   b->n = 0;
   *K = MAX(*K, b->fx[0]);
@@ -467,7 +464,8 @@ probe(HdemSim *sim, gint64 i, double *K, double *Kr)
   gsize nmat = sim->materials.n;
   gint32 mi = sim->balls.material[i];
   gsize self = (gsize)mi * nmat + (gsize)mi;
-  if (sim->ball_model[self] >= 0) probe_one(sim, i, sim->ball_model[self], sim->ball_pair[self], FALSE, K, Kr);
+  if (sim->ball_model[self] >= 0)
+    probe_one(sim, i, sim->ball_model[self], sim->ball_pair[self], FALSE, K, Kr);
   for (gsize w = 0; w < nmat; w++) {
     gsize k = (gsize)mi * nmat + w;
     if (sim->wall_material[w] && sim->wall_model[k] >= 0)

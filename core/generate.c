@@ -14,17 +14,18 @@ typedef struct {
 } Sphere;
 
 typedef struct {
-  double lo[3], h;   /* grid origin and cell size (m) */
+  double lo[3], h; /* grid origin and cell size (m) */
   gint64 dims[3];
-  gint64 *head;      /* first ball of each cell, -1 = empty */
-  GArray *next;      /* gint64 per entry */
-  GArray *pos;       /* Sphere per entry */
+  gint64 *head; /* first ball of each cell, -1 = empty */
+  GArray *next; /* gint64 per entry */
+  GArray *pos;  /* Sphere per entry */
 } Grid;
 
 static gint64
 grid_cell(const Grid *g, const double x[3], gint64 c[3])
 {
-  for (int k = 0; k < 3; k++) c[k] = CLAMP((gint64)floor((x[k] - g->lo[k]) / g->h), 0, g->dims[k] - 1);
+  for (int k = 0; k < 3; k++)
+    c[k] = CLAMP((gint64)floor((x[k] - g->lo[k]) / g->h), 0, g->dims[k] - 1);
   return (c[2] * g->dims[1] + c[1]) * g->dims[0] + c[0];
 }
 
@@ -225,8 +226,10 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
     init.radius = rp;
     init.material = g->material;
     init.cluster = g->cluster;
-    if (hdem_sim_add_ball(sim, &init, error) < 0) ok = FALSE;
-    else g->placed++;
+    if (hdem_sim_add_ball(sim, &init, error) < 0)
+      ok = FALSE;
+    else
+      g->placed++;
   }
   g_free(grid.head);
   g_array_free(grid.next, TRUE);

@@ -66,8 +66,10 @@ host_warn(HdemSim *sim, const char *fmt, ...)
   va_start(ap, fmt);
   char *msg = g_strdup_vprintf(fmt, ap);
   va_end(ap);
-  if (sim) hdem_sim_warn(sim, "%s", msg);
-  else g_printerr("hempdem: warning: %s\n", msg);
+  if (sim)
+    hdem_sim_warn(sim, "%s", msg);
+  else
+    g_printerr("hempdem: warning: %s\n", msg);
   g_free(msg);
 }
 
@@ -353,14 +355,14 @@ wall_count(HdemSim *sim)
 static const char *
 wall_name(HdemSim *sim, int32_t w)
 {
-  return w >= 0 && (guint)w < sim->walls.bodies->len ? hdem_walls_body(&sim->walls, w)->name
-                                                     : NULL;
+  return w >= 0 && (guint)w < sim->walls.bodies->len ? hdem_walls_body(&sim->walls, w)->name : NULL;
 }
 
 static void
 wall_state(HdemSim *sim, int32_t w, HdemWallState *out)
 {
-  if (w >= 0 && (guint)w < sim->walls.bodies->len) hdem_walls_state(hdem_walls_body(&sim->walls, w), out);
+  if (w >= 0 && (guint)w < sim->walls.bodies->len)
+    hdem_walls_state(hdem_walls_body(&sim->walls, w), out);
 }
 
 static void
@@ -409,13 +411,20 @@ static double
 energy(HdemSim *sim, HdemEnergy which)
 {
   switch (which) {
-    case HDEM_ENERGY_KINETIC: return hdem_sim_kinetic_energy(sim);
-    case HDEM_ENERGY_STRAIN: return sim->e_strain + sim->e_bond;
-    case HDEM_ENERGY_BOND: return sim->e_bond;
-    case HDEM_ENERGY_POTENTIAL: return hdem_sim_potential_energy(sim);
-    case HDEM_ENERGY_DAMPING: return sim->e_damping;
-    case HDEM_ENERGY_CONTACT_DISSIPATION: return sim->e_contact_dissipation;
-    case HDEM_ENERGY_BOUNDARY: return sim->e_boundary;
+    case HDEM_ENERGY_KINETIC:
+      return hdem_sim_kinetic_energy(sim);
+    case HDEM_ENERGY_STRAIN:
+      return sim->e_strain + sim->e_bond;
+    case HDEM_ENERGY_BOND:
+      return sim->e_bond;
+    case HDEM_ENERGY_POTENTIAL:
+      return hdem_sim_potential_energy(sim);
+    case HDEM_ENERGY_DAMPING:
+      return sim->e_damping;
+    case HDEM_ENERGY_CONTACT_DISSIPATION:
+      return sim->e_contact_dissipation;
+    case HDEM_ENERGY_BOUNDARY:
+      return sim->e_boundary;
   }
   return NAN;
 }
@@ -442,58 +451,58 @@ extern void hdem_sweep_analysis(const HdemSweep *sweep, const char *name, const 
                                 double value);
 
 static const HdemHost host_table = {
-  .struct_size = sizeof(HdemHost),
-  .abi_major = HDEM_ABI_MAJOR,
-  .abi_minor = HDEM_ABI_MINOR,
-  .register_contact_model = hdem_registry_register_contact_model,
-  .register_machine = hdem_registry_register_machine,
-  .error = host_error,
-  .log = host_log,
-  .warn = host_warn,
-  .alloc = host_alloc,
-  .free = host_free,
-  .node_kind = node_kind,
-  .node_len = node_len,
-  .node_item = node_item,
-  .node_key = node_key,
-  .node_get = node_get,
-  .node_text = node_text,
-  .node_read = node_read,
-  .node_quantity = node_quantity,
-  .node_error = node_error,
-  .error_at = error_at,
-  .time = host_time,
-  .timestep = host_timestep,
-  .step = host_step,
-  .duration = host_duration,
-  .request_stop = request_stop,
-  .material_count = material_count,
-  .material_find = material_find,
-  .material_name = material_name,
-  .material_get = material_get,
-  .ball_add = ball_add,
-  .ball_view = ball_view,
-  .ball_index = ball_index,
-  .ball_set_radius = ball_set_radius,
-  .ball_remove = ball_remove,
-  .generate = generate,
-  .wall_create = wall_create,
-  .wall_add_primitive = wall_add_primitive,
-  .walls_from_node = walls_from_node,
-  .wall_find = wall_find,
-  .wall_count = wall_count,
-  .wall_name = wall_name,
-  .wall_state = wall_state,
-  .wall_set_velocity = wall_set_velocity,
-  .quantity_add = quantity_add,
-  .result = result,
-  .energy = energy,
-  .contact_count = contact_count,
-  .random_uniform = random_uniform,
-  .sweep_size = hdem_sweep_size,
-  .sweep_param = hdem_sweep_param,
-  .sweep_result = hdem_sweep_result,
-  .analysis = hdem_sweep_analysis,
+    .struct_size = sizeof(HdemHost),
+    .abi_major = HDEM_ABI_MAJOR,
+    .abi_minor = HDEM_ABI_MINOR,
+    .register_contact_model = hdem_registry_register_contact_model,
+    .register_machine = hdem_registry_register_machine,
+    .error = host_error,
+    .log = host_log,
+    .warn = host_warn,
+    .alloc = host_alloc,
+    .free = host_free,
+    .node_kind = node_kind,
+    .node_len = node_len,
+    .node_item = node_item,
+    .node_key = node_key,
+    .node_get = node_get,
+    .node_text = node_text,
+    .node_read = node_read,
+    .node_quantity = node_quantity,
+    .node_error = node_error,
+    .error_at = error_at,
+    .time = host_time,
+    .timestep = host_timestep,
+    .step = host_step,
+    .duration = host_duration,
+    .request_stop = request_stop,
+    .material_count = material_count,
+    .material_find = material_find,
+    .material_name = material_name,
+    .material_get = material_get,
+    .ball_add = ball_add,
+    .ball_view = ball_view,
+    .ball_index = ball_index,
+    .ball_set_radius = ball_set_radius,
+    .ball_remove = ball_remove,
+    .generate = generate,
+    .wall_create = wall_create,
+    .wall_add_primitive = wall_add_primitive,
+    .walls_from_node = walls_from_node,
+    .wall_find = wall_find,
+    .wall_count = wall_count,
+    .wall_name = wall_name,
+    .wall_state = wall_state,
+    .wall_set_velocity = wall_set_velocity,
+    .quantity_add = quantity_add,
+    .result = result,
+    .energy = energy,
+    .contact_count = contact_count,
+    .random_uniform = random_uniform,
+    .sweep_size = hdem_sweep_size,
+    .sweep_param = hdem_sweep_param,
+    .sweep_result = hdem_sweep_result,
+    .analysis = hdem_sweep_analysis,
 };
 
 const HdemHost *

@@ -8,27 +8,27 @@
 
 #define OPT HDEM_OPTIONAL
 static const HdemParam host_keys[] = {
-  {"density", HDEM_PARAM_DOUBLE, 0, "kg/m^3", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "mass per volume of the ball material"},
-  {"kn", HDEM_PARAM_DOUBLE, 0, "N/m", OPT, 0, HUGE_VAL, 0,
-   "normal stiffness of a ball (linear model; contacts combine two in series)"},
-  {"ks", HDEM_PARAM_DOUBLE, 0, "N/m", OPT, 0, HUGE_VAL, 0,
-   "shear stiffness of a ball (linear model; in series)"},
-  {"friction", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
-   "Coulomb friction coefficient (a contact uses the smaller of the two)"},
-  {"youngs_modulus", HDEM_PARAM_DOUBLE, 0, "Pa", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "Young's modulus E (Hertz-Mindlin)"},
-  {"shear_modulus", HDEM_PARAM_DOUBLE, 0, "Pa", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "shear modulus G (Hertz-Mindlin, PFC's parametrisation)"},
-  {"poisson_ratio", HDEM_PARAM_DOUBLE, 0, "1", OPT, -1, 0.5,
-   HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE, "Poisson's ratio nu"},
-  {"restitution", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, 1, HDEM_PARAM_MIN_EXCLUSIVE,
-   "coefficient of restitution of a normal impact"},
-  {"damping_normal", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
-   "normal viscous damping as a fraction of critical"},
-  {"damping_shear", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
-   "shear viscous damping as a fraction of critical"},
-  {NULL},
+    {"density", HDEM_PARAM_DOUBLE, 0, "kg/m^3", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "mass per volume of the ball material"},
+    {"kn", HDEM_PARAM_DOUBLE, 0, "N/m", OPT, 0, HUGE_VAL, 0,
+     "normal stiffness of a ball (linear model; contacts combine two in series)"},
+    {"ks", HDEM_PARAM_DOUBLE, 0, "N/m", OPT, 0, HUGE_VAL, 0,
+     "shear stiffness of a ball (linear model; in series)"},
+    {"friction", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
+     "Coulomb friction coefficient (a contact uses the smaller of the two)"},
+    {"youngs_modulus", HDEM_PARAM_DOUBLE, 0, "Pa", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "Young's modulus E (Hertz-Mindlin)"},
+    {"shear_modulus", HDEM_PARAM_DOUBLE, 0, "Pa", OPT, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "shear modulus G (Hertz-Mindlin, PFC's parametrisation)"},
+    {"poisson_ratio", HDEM_PARAM_DOUBLE, 0, "1", OPT, -1, 0.5,
+     HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE, "Poisson's ratio nu"},
+    {"restitution", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, 1, HDEM_PARAM_MIN_EXCLUSIVE,
+     "coefficient of restitution of a normal impact"},
+    {"damping_normal", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
+     "normal viscous damping as a fraction of critical"},
+    {"damping_shear", HDEM_PARAM_DOUBLE, 0, "1", OPT, 0, HUGE_VAL, 0,
+     "shear viscous damping as a fraction of critical"},
+    {NULL},
 };
 
 const HdemParam *
@@ -91,7 +91,7 @@ hdem_materials_read(HdemMaterials *m, const HdemNode *map, GError **error)
   }
   m->n = map->items->len;
   m->names = g_new0(char *, m->n + 1);
-  m->values = g_new(double, m->n * nk);
+  m->values = g_new(double, m->n *nk);
   gboolean ok = TRUE;
   for (gsize i = 0; i < m->n && ok; i++) {
     const HdemNode *key = g_ptr_array_index(map->keys, i);

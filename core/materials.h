@@ -9,10 +9,10 @@ G_BEGIN_DECLS
 /* A material key: its SI unit, range and meaning. The host knows the keys
  * below; contact models add theirs through HdemContactModelClass.material_keys. */
 typedef struct {
-  char **names;           /* material names, in file order */
-  gsize n;                /* materials */
-  GPtrArray *keys;        /* const HdemParam *: every known key (host + models) */
-  double *values;         /* n x keys->len, NAN where unset */
+  char **names;    /* material names, in file order */
+  gsize n;         /* materials */
+  GPtrArray *keys; /* const HdemParam *: every known key (host + models) */
+  double *values;  /* n x keys->len, NAN where unset */
 } HdemMaterials;
 
 /* The host's own keys: density, kn, ks, friction, youngs_modulus,

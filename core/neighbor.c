@@ -90,12 +90,13 @@ pairlist_install(HdemPairList *l, gint64 n_rows, GArray *row_len, GArray *partne
   nl.cap = MAX(nl.n, 1);
   nl.start = g_new(gint64, n_rows + 1);
   nl.start[0] = 0;
-  for (gint64 r = 0; r < n_rows; r++) nl.start[r + 1] = nl.start[r] + g_array_index(row_len, gint64, r);
+  for (gint64 r = 0; r < n_rows; r++)
+    nl.start[r + 1] = nl.start[r] + g_array_index(row_len, gint64, r);
   nl.j = (int32_t *)g_array_free(partners, FALSE);
   nl.i = g_new(int32_t, nl.cap);
   for (gint64 r = 0; r < n_rows; r++)
     for (gint64 k = nl.start[r]; k < nl.start[r + 1]; k++) nl.i[k] = (int32_t)r;
-  nl.hist = g_new0(double, (gsize)nl.n_hist * nl.cap);
+  nl.hist = g_new0(double, (gsize)nl.n_hist *nl.cap);
   nl.touching = g_new0(uint8_t, nl.cap);
 
   /* carry the history of old touching entries to their new place */

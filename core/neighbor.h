@@ -21,15 +21,15 @@
 G_BEGIN_DECLS
 
 typedef struct {
-  gint64 n_rows;        /* balls when built */
-  gint64 n;             /* pairs (or candidates) */
-  gint64 cap;           /* allocated pairs */
-  gint64 *start;        /* n_rows + 1: row i is [start[i], start[i+1]) */
-  int32_t *j;           /* partner: ball index (pairs) or primitive index (walls) */
-  int32_t *i;           /* row of each entry (derived, for loops over entries) */
-  guint n_hist;         /* history columns */
-  double *hist;         /* n_hist columns of length cap */
-  uint8_t *touching;    /* 1 while the pair is in contact */
+  gint64 n_rows;     /* balls when built */
+  gint64 n;          /* pairs (or candidates) */
+  gint64 cap;        /* allocated pairs */
+  gint64 *start;     /* n_rows + 1: row i is [start[i], start[i+1]) */
+  int32_t *j;        /* partner: ball index (pairs) or primitive index (walls) */
+  int32_t *i;        /* row of each entry (derived, for loops over entries) */
+  guint n_hist;      /* history columns */
+  double *hist;      /* n_hist columns of length cap */
+  uint8_t *touching; /* 1 while the pair is in contact */
   /* transposed index (ball-ball only): col[cstart[b] .. cstart[b+1]) are the
    * entries whose j == b, in increasing entry order */
   gint64 *cstart;
@@ -37,13 +37,13 @@ typedef struct {
 } HdemPairList;
 
 typedef struct {
-  double skin;          /* Verlet skin: extra gap kept in the lists (m) */
-  HdemPairList pairs;   /* ball-ball */
-  HdemPairList walls;   /* ball-primitive */
-  double (*x0)[3];      /* positions at the last rebuild (m) */
-  double *r0;           /* radii at the last rebuild (m) */
-  gint64 n0;            /* balls at the last rebuild */
-  gint64 builds;        /* rebuilds so far */
+  double skin;        /* Verlet skin: extra gap kept in the lists (m) */
+  HdemPairList pairs; /* ball-ball */
+  HdemPairList walls; /* ball-primitive */
+  double (*x0)[3];    /* positions at the last rebuild (m) */
+  double *r0;         /* radii at the last rebuild (m) */
+  gint64 n0;          /* balls at the last rebuild */
+  gint64 builds;      /* rebuilds so far */
   /* cell grid scratch */
   gint64 *cell_start, *cell_ball;
   gint64 n_cells_alloc;

@@ -90,28 +90,12 @@ hdem_param_describe_type(const HdemParam *param)
   return g_strdup("unknown type");
 }
 
-static const char *
-params_kind_name(HdemNodeKind kind)
-{
-  switch (kind) {
-    case HDEM_NODE_NULL:
-      return "an empty value (null)";
-    case HDEM_NODE_SCALAR:
-      return "a scalar";
-    case HDEM_NODE_SEQ:
-      return "a list";
-    case HDEM_NODE_MAP:
-      return "a map";
-  }
-  return "a node";
-}
-
 static gboolean
 params_fail_kind(const HdemNode *node, const HdemParam *p, const HdemNode **bad, char **msg)
 {
   char *want = params_expected(p);
   *bad = node;
-  *msg = g_strdup_printf("expected %s, got %s", want, params_kind_name(node->kind));
+  *msg = g_strdup_printf("expected %s, got %s", want, hdem_node_kind_name(node->kind));
   g_free(want);
   return FALSE;
 }
@@ -151,7 +135,7 @@ params_quantity(const HdemNode *node, const HdemParam *p, double *out, const Hde
     char *want = params_is_dimensionless(p->unit) ? g_strdup("a number")
                                                   : g_strdup_printf("a quantity in %s", p->unit);
     *bad = node;
-    *msg = g_strdup_printf("expected %s, got %s", want, params_kind_name(node->kind));
+    *msg = g_strdup_printf("expected %s, got %s", want, hdem_node_kind_name(node->kind));
     g_free(want);
     return FALSE;
   }
@@ -585,7 +569,7 @@ hdem_params_read(const HdemNode *map, const HdemParam *table, void *out,
   if (map != NULL && map->kind == HDEM_NODE_NULL) map = NULL;
   if (map != NULL && map->kind != HDEM_NODE_MAP) {
     hdem_node_set_error(error, map, "expected a map of parameters, got %s",
-                        params_kind_name(map->kind));
+                        hdem_node_kind_name(map->kind));
     return FALSE;
   }
   if (map != NULL) ((HdemNode *)map)->used = TRUE;

@@ -58,15 +58,33 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
 {
   (void)select;
   switch ((ScalarTag)GPOINTER_TO_INT(data)) {
-    case Q_TIME: *out = sim->time; break;
-    case Q_TIMESTEP: *out = sim->dt; break;
-    case Q_KINETIC: *out = hdem_sim_kinetic_energy(sim); break;
-    case Q_STRAIN: *out = sim->e_strain + sim->e_bond; break;
-    case Q_BOND: *out = sim->e_bond; break;
-    case Q_POTENTIAL: *out = hdem_sim_potential_energy(sim); break;
-    case Q_DAMPING: *out = sim->e_damping; break;
-    case Q_DISSIPATION: *out = sim->e_contact_dissipation; break;
-    case Q_BOUNDARY: *out = sim->e_boundary; break;
+    case Q_TIME:
+      *out = sim->time;
+      break;
+    case Q_TIMESTEP:
+      *out = sim->dt;
+      break;
+    case Q_KINETIC:
+      *out = hdem_sim_kinetic_energy(sim);
+      break;
+    case Q_STRAIN:
+      *out = sim->e_strain + sim->e_bond;
+      break;
+    case Q_BOND:
+      *out = sim->e_bond;
+      break;
+    case Q_POTENTIAL:
+      *out = hdem_sim_potential_energy(sim);
+      break;
+    case Q_DAMPING:
+      *out = sim->e_damping;
+      break;
+    case Q_DISSIPATION:
+      *out = sim->e_contact_dissipation;
+      break;
+    case Q_BOUNDARY:
+      *out = sim->e_boundary;
+      break;
     case Q_TOTAL:
       *out = hdem_sim_kinetic_energy(sim) + sim->e_strain + sim->e_bond +
              hdem_sim_potential_energy(sim);
@@ -77,9 +95,15 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
              hdem_sim_potential_energy(sim) + sim->e_damping + sim->e_contact_dissipation -
              sim->e_boundary;
       break;
-    case Q_CONTACTS: *out = (double)sim->contacts; break;
-    case Q_MAX_OVERLAP: *out = sim->max_overlap_ratio; break;
-    case Q_BALLS: *out = (double)sim->balls.n; break;
+    case Q_CONTACTS:
+      *out = (double)sim->contacts;
+      break;
+    case Q_MAX_OVERLAP:
+      *out = sim->max_overlap_ratio;
+      break;
+    case Q_BALLS:
+      *out = (double)sim->balls.n;
+      break;
   }
   return HDEM_OK;
 }
@@ -97,10 +121,18 @@ ball_fn(void *data, HdemSim *sim, gint64 id, double *out)
   const HdemBalls *B = &sim->balls;
   const double *src = NULL;
   switch ((BallTag)GPOINTER_TO_INT(data)) {
-    case B_POSITION: src = B->x[i]; break;
-    case B_VELOCITY: src = B->v[i]; break;
-    case B_SPIN: src = B->w[i]; break;
-    case B_FORCE: src = B->f[i]; break;
+    case B_POSITION:
+      src = B->x[i];
+      break;
+    case B_VELOCITY:
+      src = B->v[i];
+      break;
+    case B_SPIN:
+      src = B->w[i];
+      break;
+    case B_FORCE:
+      src = B->f[i];
+      break;
   }
   memcpy(out, src, 3 * sizeof(double));
   return HDEM_OK;
@@ -113,12 +145,24 @@ wall_fn(void *data, HdemSim *sim, gint64 wall, double *out)
 {
   const HdemWall *b = hdem_walls_body(&sim->walls, (gint32)wall);
   switch ((WallTag)GPOINTER_TO_INT(data)) {
-    case W_FORCE: memcpy(out, b->force, sizeof b->force); break;
-    case W_TORQUE: memcpy(out, b->torque, sizeof b->torque); break;
-    case W_POWER: *out = b->power; break;
-    case W_WORK: *out = b->work; break;
-    case W_POSITION: memcpy(out, b->d, sizeof b->d); break;
-    case W_VELOCITY: memcpy(out, b->v, sizeof b->v); break;
+    case W_FORCE:
+      memcpy(out, b->force, sizeof b->force);
+      break;
+    case W_TORQUE:
+      memcpy(out, b->torque, sizeof b->torque);
+      break;
+    case W_POWER:
+      *out = b->power;
+      break;
+    case W_WORK:
+      *out = b->work;
+      break;
+    case W_POSITION:
+      memcpy(out, b->d, sizeof b->d);
+      break;
+    case W_VELOCITY:
+      memcpy(out, b->v, sizeof b->v);
+      break;
   }
   return HDEM_OK;
 }
@@ -130,20 +174,20 @@ hdem_quantities_register_builtin(HdemSim *sim)
     const char *name, *unit;
     ScalarTag tag;
   } scalars[] = {
-    {"time", "s", Q_TIME},
-    {"timestep", "s", Q_TIMESTEP},
-    {"energy.kinetic", "J", Q_KINETIC},
-    {"energy.strain", "J", Q_STRAIN},
-    {"energy.bond", "J", Q_BOND},
-    {"energy.potential", "J", Q_POTENTIAL},
-    {"energy.damping", "J", Q_DAMPING},
-    {"energy.contact_dissipation", "J", Q_DISSIPATION},
-    {"energy.boundary", "J", Q_BOUNDARY},
-    {"energy.total", "J", Q_TOTAL},
-    {"energy.balance", "J", Q_BALANCE},
-    {"contacts.count", "1", Q_CONTACTS},
-    {"contacts.max_overlap_ratio", "1", Q_MAX_OVERLAP},
-    {"balls.count", "1", Q_BALLS},
+      {"time", "s", Q_TIME},
+      {"timestep", "s", Q_TIMESTEP},
+      {"energy.kinetic", "J", Q_KINETIC},
+      {"energy.strain", "J", Q_STRAIN},
+      {"energy.bond", "J", Q_BOND},
+      {"energy.potential", "J", Q_POTENTIAL},
+      {"energy.damping", "J", Q_DAMPING},
+      {"energy.contact_dissipation", "J", Q_DISSIPATION},
+      {"energy.boundary", "J", Q_BOUNDARY},
+      {"energy.total", "J", Q_TOTAL},
+      {"energy.balance", "J", Q_BALANCE},
+      {"contacts.count", "1", Q_CONTACTS},
+      {"contacts.max_overlap_ratio", "1", Q_MAX_OVERLAP},
+      {"balls.count", "1", Q_BALLS},
   };
   for (gsize k = 0; k < G_N_ELEMENTS(scalars); k++)
     hdem_quantity_add(sim, scalars[k].name, scalars[k].unit, 1, 0, scalar_fn,
@@ -152,10 +196,10 @@ hdem_quantities_register_builtin(HdemSim *sim)
     const char *name, *unit;
     BallTag tag;
   } balls[] = {
-    {"ball.position", "m", B_POSITION},
-    {"ball.velocity", "m/s", B_VELOCITY},
-    {"ball.angular_velocity", "rad/s", B_SPIN},
-    {"ball.force", "N", B_FORCE},
+      {"ball.position", "m", B_POSITION},
+      {"ball.velocity", "m/s", B_VELOCITY},
+      {"ball.angular_velocity", "rad/s", B_SPIN},
+      {"ball.force", "N", B_FORCE},
   };
   for (gsize k = 0; k < G_N_ELEMENTS(balls); k++)
     hdem_quantity_add(sim, balls[k].name, balls[k].unit, 3, HDEM_QUANTITY_BY_BALL, ball_fn,
@@ -165,12 +209,9 @@ hdem_quantities_register_builtin(HdemSim *sim)
     int dims;
     WallTag tag;
   } walls[] = {
-    {"wall.force", "N", 3, W_FORCE},
-    {"wall.torque", "N m", 3, W_TORQUE},
-    {"wall.power", "W", 1, W_POWER},
-    {"wall.work", "J", 1, W_WORK},
-    {"wall.position", "m", 3, W_POSITION},
-    {"wall.velocity", "m/s", 3, W_VELOCITY},
+      {"wall.force", "N", 3, W_FORCE},       {"wall.torque", "N m", 3, W_TORQUE},
+      {"wall.power", "W", 1, W_POWER},       {"wall.work", "J", 1, W_WORK},
+      {"wall.position", "m", 3, W_POSITION}, {"wall.velocity", "m/s", 3, W_VELOCITY},
   };
   for (gsize k = 0; k < G_N_ELEMENTS(walls); k++)
     hdem_quantity_add(sim, walls[k].name, walls[k].unit, walls[k].dims, HDEM_QUANTITY_BY_WALL,

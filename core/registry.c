@@ -2,6 +2,8 @@
  * classes they register. */
 #include "registry.h"
 
+#include "config.h"
+
 #include <dlfcn.h>
 #include <errno.h>
 #include <stdarg.h>
@@ -741,29 +743,6 @@ hdem_registry_search_path(const char *const *extra, const char *plugin_path)
 /* Lookup                                                                  */
 /* ---------------------------------------------------------------------- */
 
-static gsize
-levenshtein(const char *a, const char *b)
-{
-  gsize la = strlen(a), lb = strlen(b);
-  gsize *row = g_new(gsize, lb + 1);
-  for (gsize j = 0; j <= lb; j++) row[j] = j;
-  for (gsize i = 1; i <= la; i++) {
-    gsize diag = row[0];
-    row[0] = i;
-    for (gsize j = 1; j <= lb; j++) {
-      gsize up = row[j];
-      gsize best = diag + (a[i - 1] != b[j - 1]);
-      best = MIN(best, up + 1);
-      best = MIN(best, row[j - 1] + 1);
-      row[j] = best;
-      diag = up;
-    }
-  }
-  gsize d = row[lb];
-  g_free(row);
-  return d;
-}
-
 const HdemClass *
 hdem_registry_find(const HdemRegistry *reg, HdemClassKind kind, const char *name, GError **error)
 {
@@ -782,16 +761,7 @@ hdem_registry_find(const HdemRegistry *reg, HdemClassKind kind, const char *name
 
   GString *msg = g_string_new(NULL);
   g_string_append_printf(msg, "no %s named '%s'", what, name);
-  /* Same threshold as the config's "did you mean" (config.h). */
-  gsize limit = MAX(2, strlen(name) / 3), best_d = G_MAXSIZE;
-  const char *best = NULL;
-  for (guint i = 0; i < known->len; i++) {
-    gsize d = levenshtein(name, g_ptr_array_index(known, i));
-    if (d <= limit && d < best_d) {
-      best_d = d;
-      best = g_ptr_array_index(known, i);
-    }
-  }
+  const char *best = hdem_did_you_mean(name, (const char *const *)known->pdata, known->len);
   if (best != NULL) g_string_append_printf(msg, ": did you mean '%s'?", best);
   HdemClassKind other =
       kind == HDEM_CLASS_CONTACT_MODEL ? HDEM_CLASS_MACHINE : HDEM_CLASS_CONTACT_MODEL;

@@ -56,7 +56,8 @@ validate_members(const GPtrArray *members, const HdemRunOptions *opt, const Hdem
   for (guint m = 0; m < members->len; m++) {
     const HdemSweepMember *mem = g_ptr_array_index(members, m);
     GError *e = NULL;
-    HdemSim *sim = hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, FALSE, &e);
+    HdemSim *sim =
+        hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, FALSE, &e);
     if (!sim) {
       if (members->len > 1) g_printerr("sweep member %u: ", m);
       g_printerr("%s\n", e->message);
@@ -64,6 +65,39 @@ validate_members(const GPtrArray *members, const HdemRunOptions *opt, const Hdem
       return FALSE;
     }
     hdem_sim_free(sim);
+  }
+  return TRUE;
+}
+
+/* Everything before the first member runs: the file with --set applied, the
+ * plugins, the sweep members, each member validated. Prints what is wrong. */
+typedef struct {
+  HdemNode *root;
+  HdemRegistry *reg;
+  GPtrArray *members; /* HdemSweepMember * */
+} Prepared;
+
+static void
+prepared_clear(Prepared *p)
+{
+  if (p->members) g_ptr_array_free(p->members, TRUE);
+  hdem_registry_free(p->reg);
+  hdem_node_free(p->root);
+}
+
+static gboolean
+prepare(const HdemRunOptions *opt, Prepared *p)
+{
+  memset(p, 0, sizeof *p);
+  if (!(p->root = load_config(opt))) return FALSE;
+  GError *e = NULL;
+  p->reg = hdem_registry_for(p->root, opt->config_path, opt->plugin_path, &e);
+  if (p->reg) p->members = hdem_sweep_expand(p->root, &e);
+  if (!p->members || !validate_members(p->members, opt, p->reg)) {
+    if (e) g_printerr("%s\n", e->message);
+    g_clear_error(&e);
+    prepared_clear(p);
+    return FALSE;
   }
   return TRUE;
 }
@@ -97,7 +131,7 @@ schedule_next_due(const Schedule *s, gint64 step, double time, double dt)
 static void
 progress(const HdemSim *sim, double start, gboolean final)
 {
-  double frac = isfinite(sim->duration) ? sim->time / sim->duration
+  double frac = isfinite(sim->duration)       ? sim->time / sim->duration
                 : sim->max_steps < G_MAXINT64 ? (double)sim->step / (double)sim->max_steps
                                               : NAN;
   double elapsed = (g_get_monotonic_time() - start) / 1e6;
@@ -223,16 +257,17 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     run_ok = FALSE;
   }
   if (sim->worst_overlap_ratio > sim->max_overlap_warn)
-    hdem_sim_warn(sim, "max overlap %.1f%% of radius at t=%g s (%" G_GINT64_FORMAT
+    hdem_sim_warn(sim,
+                  "max overlap %.1f%% of radius at t=%g s (%" G_GINT64_FORMAT
                   " contact evaluations above %.0f%%)",
                   100 * sim->worst_overlap_ratio, sim->worst_overlap_time, sim->overlap_warnings,
                   100 * sim->max_overlap_warn);
   /* whatever happened, keep what was measured */
   GError *fe = NULL;
   if (res) {
-    gboolean flushed = hdem_histories_flush(sim, res, &fe) &&
-                       (!run_ok || snapshot_at == sim->step ||
-                        hdem_snapshot_write(sim, res, snapshots++, &fe));
+    gboolean flushed =
+        hdem_histories_flush(sim, res, &fe) &&
+        (!run_ok || snapshot_at == sim->step || hdem_snapshot_write(sim, res, snapshots++, &fe));
     for (guint k = 0; flushed && k < sim->results->len; k++) {
       const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
       flushed = hdem_results_summary(res, r->name, r->value, r->unit, &fe);
@@ -268,19 +303,11 @@ member_dir(const char *base, guint index, guint count)
 int
 hdem_cmd_run(const HdemRunOptions *opt)
 {
-  HdemNode *root = load_config(opt);
-  if (!root) return HDEM_EXIT_INPUT;
+  Prepared p;
+  if (!prepare(opt, &p)) return HDEM_EXIT_INPUT;
+  HdemRegistry *reg = p.reg;
+  GPtrArray *members = p.members;
   GError *e = NULL;
-  HdemRegistry *reg = hdem_registry_for(root, opt->config_path, opt->plugin_path, &e);
-  GPtrArray *members = reg ? hdem_sweep_expand(root, &e) : NULL;
-  if (!members || !validate_members(members, opt, reg)) {
-    if (e) g_printerr("%s\n", e->message);
-    g_clear_error(&e);
-    if (members) g_ptr_array_free(members, TRUE);
-    hdem_registry_free(reg);
-    hdem_node_free(root);
-    return HDEM_EXIT_INPUT;
-  }
   gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
   HdemSweep *sweep = hdem_sweep_new();
   char *base = NULL, *name = NULL;
@@ -318,8 +345,8 @@ hdem_cmd_run(const HdemRunOptions *opt)
       g_printerr("hempdem: run failed: %s\n", error);
       exit_code = HDEM_EXIT_FAILED;
     } else if (!opt->quiet) {
-      g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name,
-                 status, sim->step, sim->time, dir);
+      g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
+                 sim->step, sim->time, dir);
     }
     char *leaf = g_path_get_basename(dir);
     hdem_sweep_add(sweep, mem, leaf, status, error, sim);
@@ -355,44 +382,34 @@ hdem_cmd_run(const HdemRunOptions *opt)
   hdem_sweep_free(sweep);
   g_free(base);
   g_free(name);
-  g_ptr_array_free(members, TRUE);
-  hdem_registry_free(reg);
-  hdem_node_free(root);
+  prepared_clear(&p);
   return exit_code;
 }
 
 int
 hdem_cmd_check(const HdemRunOptions *opt)
 {
-  HdemNode *root = load_config(opt);
-  if (!root) return HDEM_EXIT_INPUT;
-  GError *e = NULL;
-  HdemRegistry *reg = hdem_registry_for(root, opt->config_path, opt->plugin_path, &e);
-  GPtrArray *members = reg ? hdem_sweep_expand(root, &e) : NULL;
-  int code = HDEM_EXIT_OK;
-  if (!members || !validate_members(members, opt, reg)) {
-    if (e) g_printerr("%s\n", e->message);
-    code = HDEM_EXIT_INPUT;
-  }
+  Prepared p;
+  if (!prepare(opt, &p)) return HDEM_EXIT_INPUT;
   /* then the machine's own setup (walls, particles) of every member */
-  for (guint m = 0; code == HDEM_EXIT_OK && m < members->len; m++) {
-    const HdemSweepMember *mem = g_ptr_array_index(members, m);
+  int code = HDEM_EXIT_OK;
+  for (guint m = 0; m < p.members->len; m++) {
+    const HdemSweepMember *mem = g_ptr_array_index(p.members, m);
+    GError *e = NULL;
     HdemSim *sim =
-        hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, TRUE, &e);
+        hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, p.reg, TRUE, &e);
     if (!sim) {
       g_printerr("%s\n", e->message);
+      g_error_free(e);
       code = HDEM_EXIT_INPUT;
       break;
     }
     if (!opt->quiet)
       g_printerr("%s: ok: %s, machine %s, %" G_GINT64_FORMAT " balls, %u walls, dt = %g s%s\n",
                  opt->config_path, sim->name, sim->machine_cls->name, sim->balls.n,
-                 sim->walls.bodies->len, sim->dt, members->len > 1 ? " (sweep member)" : "");
+                 sim->walls.bodies->len, sim->dt, p.members->len > 1 ? " (sweep member)" : "");
     hdem_sim_free(sim);
   }
-  g_clear_error(&e);
-  if (members) g_ptr_array_free(members, TRUE);
-  hdem_registry_free(reg);
-  hdem_node_free(root);
+  prepared_clear(&p);
   return code;
 }

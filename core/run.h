@@ -8,18 +8,18 @@
 G_BEGIN_DECLS
 
 typedef struct {
-  const char *config_path;  /* the experiment file */
-  char **sets;              /* --set PATH=VALUE assignments (NULL-terminated or NULL) */
-  const char *out_dir;      /* --out, or NULL */
-  const char *plugin_path;  /* --plugin-path, or NULL */
-  gboolean quiet;           /* no progress bar */
+  const char *config_path; /* the experiment file */
+  char **sets;             /* --set PATH=VALUE assignments (NULL-terminated or NULL) */
+  const char *out_dir;     /* --out, or NULL */
+  const char *plugin_path; /* --plugin-path, or NULL */
+  gboolean quiet;          /* no progress bar */
 } HdemRunOptions;
 
 /* Exit codes of the hempdem command. */
 enum {
   HDEM_EXIT_OK = 0,
-  HDEM_EXIT_FAILED = 1,  /* the simulation failed (summary.json says why) */
-  HDEM_EXIT_INPUT = 2    /* the command line or the experiment file is wrong */
+  HDEM_EXIT_FAILED = 1, /* the simulation failed (summary.json says why) */
+  HDEM_EXIT_INPUT = 2   /* the command line or the experiment file is wrong */
 };
 
 int hdem_cmd_run(const HdemRunOptions *opt);

@@ -41,8 +41,8 @@ add_series(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select,
     if (q->dims == 1 || component >= 0) {
       if (c > 0) break;
     }
-    char *series = (q->dims == 3 && component < 0) ? g_strdup_printf("%s.%s", name, axes[c])
-                                                    : g_strdup(name);
+    char *series =
+        (q->dims == 3 && component < 0) ? g_strdup_printf("%s.%s", name, axes[c]) : g_strdup(name);
     if (name_taken(sim, series)) {
       if (where)
         hdem_node_set_error(error, where, "a history named '%s' exists already", series);
@@ -68,17 +68,17 @@ typedef struct {
 
 static const char *const components[] = {"x", "y", "z", NULL};
 static const HdemParam entry_table[] = {
-  {"name", HDEM_PARAM_STRING, offsetof(Entry, name), NULL, NULL, 0, 0, 0,
-   "name of the series in results.h5 (/histories/<name>)"},
-  {"quantity", HDEM_PARAM_STRING, offsetof(Entry, quantity), NULL, NULL, 0, 0, 0,
-   "quantity to sample (energy.kinetic, ball.velocity, wall.force, ...)"},
-  {"id", HDEM_PARAM_INT, offsetof(Entry, id), NULL, HDEM_OPTIONAL, 0, 9.2e18, 0,
-   "ball id for ball.* quantities"},
-  {"wall", HDEM_PARAM_STRING, offsetof(Entry, wall), NULL, HDEM_OPTIONAL, 0, 0, 0,
-   "wall name for wall.* quantities"},
-  {"component", HDEM_PARAM_CHOICE, offsetof(Entry, component), NULL, HDEM_OPTIONAL, 0, 0, 0,
-   "one component of a vector; without it a vector gives <name>.x/.y/.z", components},
-  {NULL}};
+    {"name", HDEM_PARAM_STRING, offsetof(Entry, name), NULL, NULL, 0, 0, 0,
+     "name of the series in results.h5 (/histories/<name>)"},
+    {"quantity", HDEM_PARAM_STRING, offsetof(Entry, quantity), NULL, NULL, 0, 0, 0,
+     "quantity to sample (energy.kinetic, ball.velocity, wall.force, ...)"},
+    {"id", HDEM_PARAM_INT, offsetof(Entry, id), NULL, HDEM_OPTIONAL, 0, 9.2e18, 0,
+     "ball id for ball.* quantities"},
+    {"wall", HDEM_PARAM_STRING, offsetof(Entry, wall), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "wall name for wall.* quantities"},
+    {"component", HDEM_PARAM_CHOICE, offsetof(Entry, component), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "one component of a vector; without it a vector gives <name>.x/.y/.z", components},
+    {NULL}};
 
 static gboolean
 add_entry(HdemSim *sim, const HdemNode *item, GError **error)
@@ -131,8 +131,7 @@ add_entry(HdemSim *sim, const HdemNode *item, GError **error)
     ok = FALSE;
   }
   if (ok && q->dims == 1 && e.component >= 0) {
-    hdem_node_set_error(error, hdem_node_lookup(item, "component"), "%s is a scalar",
-                        e.quantity);
+    hdem_node_set_error(error, hdem_node_lookup(item, "component"), "%s is a scalar", e.quantity);
     ok = FALSE;
   }
   ok = ok && add_series(sim, e.name, q, select, e.component, item, error);
@@ -226,8 +225,10 @@ hdem_walls_write(HdemSim *sim, HdemResults *res, GError **error)
     const HdemWall *body = hdem_walls_body(W, (gint32)b);
     guint n = body->n_prims;
     int32_t *type = g_new(int32_t, MAX(n, 1)), *side = g_new(int32_t, MAX(n, 1));
-    double(*p)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3])), (*nn)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3]));
-    double(*u)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3])), (*q)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3]));
+    double(*p)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3])),
+    (*nn)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3]));
+    double(*u)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3])),
+    (*q)[3] = g_malloc_n(MAX(n, 1), sizeof(double[3]));
     double *a = g_new(double, MAX(n, 1)), *bb = g_new(double, MAX(n, 1));
     for (guint k = 0; k < n; k++) {
       const HdemPrimitive *prim = &g_array_index(W->prims, HdemPrimitive, body->first_prim + k);
@@ -240,8 +241,15 @@ hdem_walls_write(HdemSim *sim, HdemResults *res, GError **error)
       a[k] = prim->a;
       bb[k] = prim->b;
     }
-    HdemWallData d = {n, type, (const double(*)[3])p, (const double(*)[3])nn,
-                      (const double(*)[3])u, (const double(*)[3])q, a, bb, side};
+    HdemWallData d = {n,
+                      type,
+                      (const double(*)[3])p,
+                      (const double(*)[3])nn,
+                      (const double(*)[3])u,
+                      (const double(*)[3])q,
+                      a,
+                      bb,
+                      side};
     gboolean ok = hdem_results_walls(res, body->name, &d, error);
     g_free(type), g_free(side), g_free(p), g_free(nn), g_free(u), g_free(q), g_free(a), g_free(bb);
     if (!ok) return FALSE;

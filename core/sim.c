@@ -146,8 +146,10 @@ hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...)
     int colons = 0;
     while (p > src->message && colons < 2) {
       p--;
-      if (*p == ':') colons++;
-      else if (!g_ascii_isdigit(*p)) break;
+      if (*p == ':')
+        colons++;
+      else if (!g_ascii_isdigit(*p))
+        break;
     }
     located = colons == 2 && *p == ':';
   }
@@ -231,8 +233,10 @@ hdem_sim_prepare_models(HdemSim *sim, GError **error)
   for (gsize a = 0; a < n; a++) {
     if (!sim->ball_material[a]) continue;
     for (gsize b = 0; b < n; b++) {
-      if (sim->ball_material[b]) assign(sim, sim->ball_model, sim->ball_pair, (gint32)a, (gint32)b, FALSE);
-      if (sim->wall_material[b]) assign(sim, sim->wall_model, sim->wall_pair, (gint32)a, (gint32)b, TRUE);
+      if (sim->ball_material[b])
+        assign(sim, sim->ball_model, sim->ball_pair, (gint32)a, (gint32)b, FALSE);
+      if (sim->wall_material[b])
+        assign(sim, sim->wall_model, sim->wall_pair, (gint32)a, (gint32)b, TRUE);
     }
   }
   for (guint m = 0; m < sim->n_contact_models; m++) {
@@ -317,10 +321,14 @@ report_non_finite(HdemSim *sim, GError **error)
   for (gint64 i = 0; i < B->n; i++) {
     const char *what = NULL;
     for (int k = 0; k < 3 && !what; k++) {
-      if (!isfinite(B->f[i][k])) what = "force";
-      else if (!isfinite(B->x[i][k])) what = "position";
-      else if (!isfinite(B->v[i][k])) what = "velocity";
-      else if (!isfinite(B->w[i][k])) what = "angular velocity";
+      if (!isfinite(B->f[i][k]))
+        what = "force";
+      else if (!isfinite(B->x[i][k]))
+        what = "position";
+      else if (!isfinite(B->v[i][k]))
+        what = "velocity";
+      else if (!isfinite(B->w[i][k]))
+        what = "angular velocity";
     }
     if (what) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
@@ -343,7 +351,7 @@ hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **erro
   if (!fn || fn(sim->machine, sim) == HDEM_OK) return TRUE;
   GError *e = hdem_sim_take_error(sim, name);
   hdem_propagate_prefixed(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
-                             sim->machine_cls->name, name, sim->step);
+                          sim->machine_cls->name, name, sim->step);
   return FALSE;
 }
 

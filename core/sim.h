@@ -16,29 +16,31 @@
 
 G_BEGIN_DECLS
 
-#define HDEM_BATCH        256 /* contacts per model call */
-#define HDEM_MAX_HISTORY  64  /* history fields per contact */
+#define HDEM_BATCH       256 /* contacts per model call */
+#define HDEM_MAX_HISTORY 64  /* history fields per contact */
 
 /* One contact-model instance: a `contacts:` entry or a `bonds:` type. */
 typedef struct {
   const HdemContactModelClass *cls;
-  void *self;                  /* what create() returned */
-  void *params;                /* the filled params struct (owned) */
-  char *label;                 /* "contacts[0] (linear)", for messages */
-  gint32 between[2];           /* materials this entry covers, -1 = any ("*") */
-  GArray *pairs;               /* HdemMaterialPair handed to prepare() */
-  gsize n_prepared;            /* pairs already handed to prepare() */
+  void *self;                      /* what create() returned */
+  void *params;                    /* the filled params struct (owned) */
+  char *label;                     /* "contacts[0] (linear)", for messages */
+  gint32 between[2];               /* materials this entry covers, -1 = any ("*") */
+  GArray *pairs;                   /* HdemMaterialPair handed to prepare() */
+  gsize n_prepared;                /* pairs already handed to prepare() */
   gboolean flip[HDEM_MAX_HISTORY]; /* history field negated when a pair is reversed */
 } HdemModel;
 
 /* A contact batch with its own storage (one per model and thread). */
 typedef struct {
-  HdemContactBatch b;          /* the ABI view, pointing into the arrays below */
+  HdemContactBatch b; /* the ABI view, pointing into the arrays below */
   guint n_hist;
-  gint64 entry[HDEM_BATCH];    /* pair-list entry of each contact */
-  double li[HDEM_BATCH];       /* lever arm from ball i to the contact point (m) */
-  double lj[HDEM_BATCH];       /* lever arm from ball j (0 for walls) (m) */
-  double *store;               /* all double arrays of `b`, contiguous */
+  gint64 entry[HDEM_BATCH]; /* pair-list entry of each contact */
+  double li[HDEM_BATCH];    /* lever arm from ball i to the contact point (m) */
+  double lj[HDEM_BATCH];    /* lever arm from ball j (0 for walls) (m) */
+  double *store;            /* all double arrays of `b`, contiguous */
+  double *nx, *ny, *nz, *overlap, *vx, *vy, *vz, *wx, *wy, *wz, *ri, *rj, *mass_i,
+      *mass_j; /* writable views of b's inputs (same arrays) */
   int32_t pair[HDEM_BATCH];
   int32_t status[HDEM_BATCH];
   double *hist_cols[HDEM_MAX_HISTORY];
@@ -46,10 +48,10 @@ typedef struct {
 
 /* A published quantity (DESIGN 3.2 `histories:`). */
 typedef struct {
-  char *name;                  /* "energy.kinetic", "wall.force", "shear_stress" */
-  char *unit;                  /* SI unit */
-  int dims;                    /* 1 or 3 */
-  guint32 flags;               /* HDEM_QUANTITY_* */
+  char *name;    /* "energy.kinetic", "wall.force", "shear_stress" */
+  char *unit;    /* SI unit */
+  int dims;      /* 1 or 3 */
+  guint32 flags; /* HDEM_QUANTITY_* */
   HdemQuantityFn fn;
   void *data;
 } HdemQuantity;
@@ -59,11 +61,11 @@ typedef struct {
   char *name;
   char *unit;
   const HdemQuantity *q;
-  gint64 select;               /* ball id or wall index, -1 */
-  int component;               /* 0..2 for vectors, 0 for scalars */
-  GArray *t, *v;               /* samples so far (s, unit) */
-  guint flushed;               /* samples already in results.h5 */
-  int h5;                      /* results.h5 handle, -1 before the file exists */
+  gint64 select; /* ball id or wall index, -1 */
+  int component; /* 0..2 for vectors, 0 for scalars */
+  GArray *t, *v; /* samples so far (s, unit) */
+  guint flushed; /* samples already in results.h5 */
+  int h5;        /* results.h5 handle, -1 before the file exists */
   double min, max, last;
 } HdemHistory;
 
@@ -78,54 +80,54 @@ typedef enum { HDEM_DT_FIXED, HDEM_DT_AUTO } HdemDtMode;
 /* `output:` of the experiment file. Intervals: > 0 seconds, < 0 minus a
  * step count, NAN never. */
 typedef struct {
-  char *dir;                   /* output directory */
-  double history_every;        /* sampling interval of histories */
-  double snapshot_every;       /* interval of particle snapshots */
+  char *dir;             /* output directory */
+  double history_every;  /* sampling interval of histories */
+  double snapshot_every; /* interval of particle snapshots */
 } HdemOutputSettings;
 
 struct HdemSim {
   /* experiment */
-  HdemNode *config;            /* this member's resolved config (owned) */
-  char *config_path;           /* the experiment file */
+  HdemNode *config;  /* this member's resolved config (owned) */
+  char *config_path; /* the experiment file */
   char *name;
   guint64 seed;
   const HdemRegistry *registry;
   const HdemHost *host;
-  HdemRng rng;                 /* plugin-visible stream (host->random_uniform) */
+  HdemRng rng; /* plugin-visible stream (host->random_uniform) */
 
   /* solver settings */
   HdemDtMode dt_mode;
-  double dt;                   /* current time step (s) */
-  double dt_safety;            /* fraction of the critical step used by auto */
-  double damping;              /* PFC local damping coefficient alpha */
-  double gravity[3];           /* m/s^2 */
-  double duration;             /* s, INFINITY when unset */
-  gint64 max_steps;            /* G_MAXINT64 when unset */
-  double max_overlap_warn;     /* overlap/radius ratio above which a warning is kept */
+  double dt;               /* current time step (s) */
+  double dt_safety;        /* fraction of the critical step used by auto */
+  double damping;          /* PFC local damping coefficient alpha */
+  double gravity[3];       /* m/s^2 */
+  double duration;         /* s, INFINITY when unset */
+  gint64 max_steps;        /* G_MAXINT64 when unset */
+  double max_overlap_warn; /* overlap/radius ratio above which a warning is kept */
 
   /* state */
-  double time;                 /* s */
+  double time; /* s */
   gint64 step;
   HdemMaterials materials;
   HdemBalls balls;
   HdemWalls walls;
   HdemNeighbor nb;
-  GPtrArray *models;           /* HdemModel *: contacts: entries then bonds: types */
-  guint n_contact_models;      /* the first n are proximity models */
-  gint16 *ball_model;          /* nmat x nmat: model for a ball-ball pair, -1 = none */
-  gint32 *ball_pair;           /* nmat x nmat: pair index within that model */
-  gint16 *wall_model;          /* nmat (ball) x nmat (wall) */
+  GPtrArray *models;      /* HdemModel *: contacts: entries then bonds: types */
+  guint n_contact_models; /* the first n are proximity models */
+  gint16 *ball_model;     /* nmat x nmat: model for a ball-ball pair, -1 = none */
+  gint32 *ball_pair;      /* nmat x nmat: pair index within that model */
+  gint16 *wall_model;     /* nmat (ball) x nmat (wall) */
   gint32 *wall_pair;
-  gboolean nonlinear;          /* a model has HDEM_MODEL_NONLINEAR */
-  gboolean *ball_material;     /* nmat: some ball has (had) this material */
-  gboolean *wall_material;     /* nmat: some wall has this material */
-  gboolean pairs_dirty;        /* a new material appeared: pair tables need updating */
+  gboolean nonlinear;      /* a model has HDEM_MODEL_NONLINEAR */
+  gboolean *ball_material; /* nmat: some ball has (had) this material */
+  gboolean *wall_material; /* nmat: some wall has this material */
+  gboolean pairs_dirty;    /* a new material appeared: pair tables need updating */
 
   /* per-entry results of the force phase */
-  double *pair_f;              /* 9 per ball-ball entry: F on i, moment on i, moment on j */
-  double *wall_f;              /* 9 per ball-wall entry: F on ball, moment on ball, F.v power */
+  double *pair_f; /* 9 per ball-ball entry: F on i, moment on i, moment on j */
+  double *wall_f; /* 9 per ball-wall entry: F on ball, moment on ball, F.v power */
   gint64 pair_f_cap, wall_f_cap;
-  HdemBatchBuf **batch;        /* one per model (thread 0) */
+  HdemBatchBuf **batch; /* one per model (thread 0) */
 
   /* machine */
   const HdemMachineClass *machine_cls;
@@ -133,33 +135,33 @@ struct HdemSim {
   void *machine_params;
 
   /* measurements */
-  GPtrArray *quantities;       /* HdemQuantity * */
-  GPtrArray *histories;        /* HdemHistory * */
-  GArray *results;             /* HdemResult */
-  GPtrArray *warnings;         /* char *, unique */
-  gint64 contacts;             /* ball-ball + ball-wall contacts touching in the last evaluation */
-  double max_overlap_ratio;    /* largest overlap / min radius in the last evaluation */
-  double e_damping;            /* J dissipated by local damping */
+  GPtrArray *quantities;        /* HdemQuantity * */
+  GPtrArray *histories;         /* HdemHistory * */
+  GArray *results;              /* HdemResult */
+  GPtrArray *warnings;          /* char *, unique */
+  gint64 contacts;              /* ball-ball + ball-wall contacts touching in the last evaluation */
+  double max_overlap_ratio;     /* largest overlap / min radius in the last evaluation */
+  double e_damping;             /* J dissipated by local damping */
   double e_contact_dissipation; /* J dissipated in contacts */
-  double e_boundary;           /* J of work done by walls on balls */
-  double e_strain;             /* J stored in contacts at the last energy evaluation */
-  double e_bond;               /* J stored in bonds at the last energy evaluation */
-  gboolean want_energy;        /* the current evaluation must compute strain energy */
-  gboolean at_rest;            /* evaluation of the initial state: no time has passed, so
-                                  models see dt = 0 (no history increment) */
-  gint64 overlap_warnings;     /* contact-evaluations beyond max_overlap_warn */
-  double worst_overlap_ratio;  /* largest overlap ratio seen in the run */
-  double worst_overlap_time;   /* when it was seen (s) */
-  gboolean warned_unmodelled;  /* the "no contact model for this pair" warning was given */
-  gint64 *remap;               /* old -> new ball index since the last rebuild, or NULL */
-  gboolean dt_stale;           /* the automatic time step must be re-estimated */
+  double e_boundary;            /* J of work done by walls on balls */
+  double e_strain;              /* J stored in contacts at the last energy evaluation */
+  double e_bond;                /* J stored in bonds at the last energy evaluation */
+  gboolean want_energy;         /* the current evaluation must compute strain energy */
+  gboolean at_rest;             /* evaluation of the initial state: no time has passed, so
+                                   models see dt = 0 (no history increment) */
+  gint64 overlap_warnings;      /* contact-evaluations beyond max_overlap_warn */
+  double worst_overlap_ratio;   /* largest overlap ratio seen in the run */
+  double worst_overlap_time;    /* when it was seen (s) */
+  gboolean warned_unmodelled;   /* the "no contact model for this pair" warning was given */
+  gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
+  gboolean dt_stale;            /* the automatic time step must be re-estimated */
 
   HdemOutputSettings output;
 
   /* control */
   gboolean stop_requested;
   char *stop_reason;
-  GError *error;               /* set by host->error() */
+  GError *error; /* set by host->error() */
   int threads;
 };
 

@@ -53,8 +53,8 @@ hdem_sweep_free(HdemSweep *sweep)
 }
 
 void
-hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
-               const char *status, const char *error, const HdemSim *sim)
+hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir, const char *status,
+               const char *error, const HdemSim *sim)
 {
   HdemSweepEntry *e = g_new0(HdemSweepEntry, 1);
   e->member = member;

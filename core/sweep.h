@@ -9,8 +9,8 @@
 G_BEGIN_DECLS
 
 struct HdemSweep {
-  GPtrArray *members;  /* HdemSweepEntry * */
-  GArray *analysis;    /* HdemResult written by analyze() */
+  GPtrArray *members; /* HdemSweepEntry * */
+  GArray *analysis;   /* HdemResult written by analyze() */
 };
 
 typedef struct {

@@ -41,8 +41,7 @@ hdem_walls_create(HdemWalls *w, const char *name, int32_t material, const double
 }
 
 gboolean
-hdem_walls_add_primitive(HdemWalls *w, gint32 body_index, const HdemPrimitive *prim,
-                         GError **error)
+hdem_walls_add_primitive(HdemWalls *w, gint32 body_index, const HdemPrimitive *prim, GError **error)
 {
   HdemWall *body = hdem_walls_body(w, body_index);
   /* primitives of one body are contiguous: only the newest body may grow */
@@ -100,7 +99,8 @@ hdem_walls_move(HdemWalls *w, double dt)
     b->moved += vn * dt + (wn > 0.0 ? (b->unbounded ? HUGE_VAL : wn * dt * b->extent) : 0.0);
     HdemPrimitive *p0 = &g_array_index(w->prims0, HdemPrimitive, b->first_prim);
     HdemPrimitive *p = &g_array_index(w->prims, HdemPrimitive, b->first_prim);
-    for (guint k = 0; k < b->n_prims; k++) hdem_primitive_transform(&p0[k], b->q, b->pivot0, b->d, &p[k]);
+    for (guint k = 0; k < b->n_prims; k++)
+      hdem_primitive_transform(&p0[k], b->q, b->pivot0, b->d, &p[k]);
   }
 }
 

@@ -9,28 +9,28 @@ G_BEGIN_DECLS
 typedef struct {
   char *name;
   int32_t material;
-  guint first_prim, n_prims;   /* range in HdemWalls.prims */
-  double pivot0[3];            /* reference point when built (m) */
-  double d[3];                 /* displacement of the reference point since built (m) */
-  double q[4];                 /* orientation relative to build (w, x, y, z) */
-  double v[3];                 /* velocity of the reference point (m/s) */
-  double w[3];                 /* angular velocity about the reference point (rad/s) */
-  double force[3];             /* load exerted by the balls on the body (N) */
-  double torque[3];            /* moment of that load about the reference point (N m) */
-  double power;                /* rate of work done by the body on the balls (W) */
-  double work;                 /* time integral of power (J) */
-  double extent;               /* largest distance of a bounded primitive from pivot0 (m) */
-  gboolean unbounded;          /* has a plane: any rotation forces a neighbour rebuild */
-  gboolean moving;             /* v or w non-zero at some time since the last rebuild */
-  double moved;                /* largest displacement of any of its points since the
-                                  last neighbour rebuild (m) */
+  guint first_prim, n_prims; /* range in HdemWalls.prims */
+  double pivot0[3];          /* reference point when built (m) */
+  double d[3];               /* displacement of the reference point since built (m) */
+  double q[4];               /* orientation relative to build (w, x, y, z) */
+  double v[3];               /* velocity of the reference point (m/s) */
+  double w[3];               /* angular velocity about the reference point (rad/s) */
+  double force[3];           /* load exerted by the balls on the body (N) */
+  double torque[3];          /* moment of that load about the reference point (N m) */
+  double power;              /* rate of work done by the body on the balls (W) */
+  double work;               /* time integral of power (J) */
+  double extent;             /* largest distance of a bounded primitive from pivot0 (m) */
+  gboolean unbounded;        /* has a plane: any rotation forces a neighbour rebuild */
+  gboolean moving;           /* v or w non-zero at some time since the last rebuild */
+  double moved;              /* largest displacement of any of its points since the
+                                last neighbour rebuild (m) */
 } HdemWall;
 
 typedef struct {
-  GArray *bodies;              /* HdemWall */
-  GArray *prims0;              /* HdemPrimitive as built (body frame at build time) */
-  GArray *prims;               /* HdemPrimitive at the current pose (world) */
-  GArray *prim_body;           /* int32_t: body of each primitive */
+  GArray *bodies;    /* HdemWall */
+  GArray *prims0;    /* HdemPrimitive as built (body frame at build time) */
+  GArray *prims;     /* HdemPrimitive at the current pose (world) */
+  GArray *prim_body; /* int32_t: body of each primitive */
 } HdemWalls;
 
 void hdem_walls_init(HdemWalls *w);

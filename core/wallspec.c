@@ -28,14 +28,42 @@ static const char *const sides[] = {"inner", "outer", NULL};
 
 #define O(f) offsetof(WallSpec, f)
 #define COMMON                                                                                     \
-  {"name", HDEM_PARAM_STRING, O(name), NULL, HDEM_OPTIONAL, 0, 0, 0,                               \
+  {"name",                                                                                         \
+   HDEM_PARAM_STRING,                                                                              \
+   O(name),                                                                                        \
+   NULL,                                                                                           \
+   HDEM_OPTIONAL,                                                                                  \
+   0,                                                                                              \
+   0,                                                                                              \
+   0,                                                                                              \
    "name that wall.* quantities refer to; consecutive entries with one name form one body"},       \
-      {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},    \
-      {"material", HDEM_PARAM_MATERIAL, O(material), NULL, NULL, 0, 0, 0,                          \
+      {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},     \
+      {"material",                                                                                 \
+       HDEM_PARAM_MATERIAL,                                                                        \
+       O(material),                                                                                \
+       NULL,                                                                                       \
+       NULL,                                                                                       \
+       0,                                                                                          \
+       0,                                                                                          \
+       0,                                                                                          \
        "material of the wall (its contact properties)"},                                           \
-      {"velocity", HDEM_PARAM_VEC3, O(velocity), "m/s", "[0, 0, 0]", 0, 0, 0,                      \
+      {"velocity",                                                                                 \
+       HDEM_PARAM_VEC3,                                                                            \
+       O(velocity),                                                                                \
+       "m/s",                                                                                      \
+       "[0, 0, 0]",                                                                                \
+       0,                                                                                          \
+       0,                                                                                          \
+       0,                                                                                          \
        "constant translational velocity"},                                                         \
-      {"angular_velocity", HDEM_PARAM_VEC3, O(angular_velocity), "rad/s", "[0, 0, 0]", 0, 0, 0,    \
+      {"angular_velocity",                                                                         \
+       HDEM_PARAM_VEC3,                                                                            \
+       O(angular_velocity),                                                                        \
+       "rad/s",                                                                                    \
+       "[0, 0, 0]",                                                                                \
+       0,                                                                                          \
+       0,                                                                                          \
+       0,                                                                                          \
        "constant angular velocity about pivot"},                                                   \
   {                                                                                                \
     "pivot", HDEM_PARAM_VEC3, O(pivot), "m", HDEM_OPTIONAL, 0, 0, 0,                               \
@@ -44,38 +72,39 @@ static const char *const sides[] = {"inner", "outer", NULL};
 #define POS 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE
 
 static const HdemParam plane_table[] = {
-  COMMON,
-  {"point", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "a point of the plane"},
-  {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal, towards the balls"},
-  {NULL}};
+    COMMON,
+    {"point", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "a point of the plane"},
+    {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal, towards the balls"},
+    {NULL}};
 static const HdemParam rectangle_table[] = {
-  COMMON,
-  {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre"},
-  {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal"},
-  {"u", HDEM_PARAM_VEC3, O(u), "1", NULL, 0, 0, 0, "in-plane direction of the first side"},
-  {"size", HDEM_PARAM_NODE, O(size), NULL, NULL, 0, 0, 0, "[a, b]: side lengths along u and n x u"},
-  {NULL}};
+    COMMON,
+    {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre"},
+    {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal"},
+    {"u", HDEM_PARAM_VEC3, O(u), "1", NULL, 0, 0, 0, "in-plane direction of the first side"},
+    {"size", HDEM_PARAM_NODE, O(size), NULL, NULL, 0, 0, 0,
+     "[a, b]: side lengths along u and n x u"},
+    {NULL}};
 static const HdemParam disc_table[] = {
-  COMMON,
-  {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre"},
-  {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal"},
-  {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius"},
-  {NULL}};
+    COMMON,
+    {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre"},
+    {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal"},
+    {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius"},
+    {NULL}};
 static const HdemParam cylinder_table[] = {
-  COMMON,
-  {"base", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre of the base circle"},
-  {"axis", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "axis direction, base to top"},
-  {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius"},
-  {"height", HDEM_PARAM_DOUBLE, O(height), "m", NULL, POS, "height along the axis"},
-  {"side", HDEM_PARAM_CHOICE, O(side), NULL, "inner", 0, 0, 0,
-   "inner: holds balls inside; outer: keeps them out", sides},
-  {NULL}};
+    COMMON,
+    {"base", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre of the base circle"},
+    {"axis", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "axis direction, base to top"},
+    {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius"},
+    {"height", HDEM_PARAM_DOUBLE, O(height), "m", NULL, POS, "height along the axis"},
+    {"side", HDEM_PARAM_CHOICE, O(side), NULL, "inner", 0, 0, 0,
+     "inner: holds balls inside; outer: keeps them out", sides},
+    {NULL}};
 static const HdemParam segment_table[] = {
-  COMMON,
-  {"a", HDEM_PARAM_VEC3, O(a), "m", NULL, 0, 0, 0, "first end"},
-  {"b", HDEM_PARAM_VEC3, O(b), "m", NULL, 0, 0, 0, "second end"},
-  {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "wire radius"},
-  {NULL}};
+    COMMON,
+    {"a", HDEM_PARAM_VEC3, O(a), "m", NULL, 0, 0, 0, "first end"},
+    {"b", HDEM_PARAM_VEC3, O(b), "m", NULL, 0, 0, 0, "second end"},
+    {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "wire radius"},
+    {NULL}};
 static const HdemParam *const tables[] = {plane_table, rectangle_table, disc_table, cylinder_table,
                                           segment_table};
 
@@ -124,8 +153,8 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
   }
   HdemParamContext ctx = hdem_sim_param_context(sim);
   static const HdemParam type_only[] = {
-    {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},
-    {NULL}};
+      {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},
+      {NULL}};
   const char *last_name = NULL;
   for (guint k = 0; k < seq->items->len; k++) {
     const HdemNode *item = g_ptr_array_index(seq->items, k);
@@ -136,8 +165,9 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
     WallSpec s = {0};
     const HdemNode *type_node = hdem_node_lookup(item, "type");
     if (!type_node) {
-      hdem_node_set_error(error, item, "missing required key 'type' (one of: plane, rectangle, "
-                                       "disc, cylinder, segment)");
+      hdem_node_set_error(error, item,
+                          "missing required key 'type' (one of: plane, rectangle, "
+                          "disc, cylinder, segment)");
       return FALSE;
     }
     if (!hdem_param_parse(type_node, &type_only[0], &s.type, &ctx, error)) return FALSE;
@@ -193,8 +223,10 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
         goto fail;
       }
       if (motion) {
-        hdem_node_set_error(error, item, "wall '%s': give velocity, angular_velocity and pivot "
-                            "on its first entry only", name);
+        hdem_node_set_error(error, item,
+                            "wall '%s': give velocity, angular_velocity and pivot "
+                            "on its first entry only",
+                            name);
         g_free(auto_name);
         goto fail;
       }

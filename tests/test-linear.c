@@ -4,8 +4,8 @@
 #include "testutil.h"
 
 #define RHO 1480.0
-#define R 1e-3
-#define KN 5e4
+#define R   1e-3
+#define KN  5e4
 
 static double
 ball_mass(double r)
@@ -73,7 +73,8 @@ test_rest_on_plane(void)
     test_step(sim, 200000);
     double sink = R - sim->balls.x[0][2];
     double expect = ball_mass(R) * 9.81 / K[c];
-    g_test_message("case %d: sink %.6g m, m g / K = %.6g m (%.2e)", c, sink, expect, rel(sink, expect));
+    g_test_message("case %d: sink %.6g m, m g / K = %.6g m (%.2e)", c, sink, expect,
+                   rel(sink, expect));
     g_assert_cmpfloat(rel(sink, expect), <, 1e-4);
     g_assert_cmpfloat(fabs(sim->balls.v[0][2]), <, 1e-6);
     hdem_sim_free(sim);
@@ -156,7 +157,8 @@ test_energy(void)
     }
     g_assert_cmpfloat(min_contacts, >, 1000); /* collisions did happen */
     /* relative to the kinetic energy the balls started with */
-    g_test_message("case %d: max energy deviation %.3g of the initial kinetic energy", c, e_max_dev / ek0);
+    g_test_message("case %d: max energy deviation %.3g of the initial kinetic energy", c,
+                   e_max_dev / ek0);
     g_assert_cmpfloat(e_max_dev / ek0, <, 1e-3);
     if (c == 1) g_assert_cmpfloat(sim->e_contact_dissipation, >, 1e-3 * ek0); /* friction worked */
     hdem_sim_free(sim);
@@ -198,8 +200,10 @@ test_shear_history_rebuild(void)
     g_test_message("run %d: tangential force %.7g N, ks u = %.7g N, rebuilds %" G_GINT64_FORMAT,
                    run, sqrt(ft2), 2e4 * slide, sim->nb.builds);
     g_assert_cmpfloat(rel(sqrt(ft2), 2e4 * slide), <, 1e-3);
-    if (run == 1) g_assert_cmpint(sim->nb.builds, >, 100);
-    else g_assert_cmpint(sim->nb.builds, ==, 1);
+    if (run == 1)
+      g_assert_cmpint(sim->nb.builds, >, 100);
+    else
+      g_assert_cmpint(sim->nb.builds, ==, 1);
     hdem_sim_free(sim);
   }
   g_assert_cmpmem(trace[0], sizeof trace[0], trace[1], sizeof trace[1]);

@@ -27,7 +27,8 @@ assert_equal_to_brute_force(const HdemNeighbor *nb, const HdemBalls *b)
   for (gint64 k = 0; k < n_ref; k++) {
     gint64 i = g_array_index(ref, gint64, 2 * k), j = g_array_index(ref, gint64, 2 * k + 1);
     gboolean found = FALSE;
-    for (gint64 e = nb->pairs.start[i]; e < nb->pairs.start[i + 1]; e++) found |= nb->pairs.j[e] == j;
+    for (gint64 e = nb->pairs.start[i]; e < nb->pairs.start[i + 1]; e++)
+      found |= nb->pairs.j[e] == j;
     g_assert_true(found);
   }
   /* rows sorted, transposed index consistent */
@@ -73,7 +74,8 @@ test_brute_force(void)
     for (gint64 k = 0; k < nt; k++) {
       gint64 i = g_array_index(touch, gint64, 2 * k), j = g_array_index(touch, gint64, 2 * k + 1);
       gboolean found = FALSE;
-      for (gint64 e = nb.pairs.start[i]; e < nb.pairs.start[i + 1]; e++) found |= nb.pairs.j[e] == j;
+      for (gint64 e = nb.pairs.start[i]; e < nb.pairs.start[i + 1]; e++)
+        found |= nb.pairs.j[e] == j;
       g_assert_true(found);
     }
     g_array_free(touch, TRUE);
@@ -129,7 +131,8 @@ test_history_carry_over(void)
     g_assert_cmpfloat(nb.pairs.hist[e], ==, (double)b.id[nb.pairs.i[e]]);
     g_assert_cmpfloat(nb.pairs.hist[nb.pairs.cap + e], ==, (double)b.id[nb.pairs.j[e]]);
   }
-  g_assert_cmpint(carried, ==, nb.pairs.n); /* nobody moved: every surviving pair kept its history */
+  g_assert_cmpint(carried, ==,
+                  nb.pairs.n); /* nobody moved: every surviving pair kept its history */
   g_free(map);
   hdem_neighbor_clear(&nb);
   hdem_walls_clear(&w);

@@ -15,35 +15,34 @@
 static const HdemHost *host;
 
 typedef struct {
-  double kn, ks;           /* N/m: overrides of the series stiffness, NAN = from materials */
-  double friction;         /* override of the friction coefficient, NAN = from materials */
-  double damping_normal;   /* override, fraction of critical, NAN = from materials */
-  double damping_shear;    /* override, NAN = from materials */
+  double kn, ks;         /* N/m: overrides of the series stiffness, NAN = from materials */
+  double friction;       /* override of the friction coefficient, NAN = from materials */
+  double damping_normal; /* override, fraction of critical, NAN = from materials */
+  double damping_shear;  /* override, NAN = from materials */
 } LinearParams;
 
 static const HdemParam linear_params[] = {
-  {"kn", HDEM_PARAM_DOUBLE, offsetof(LinearParams, kn), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
-   HDEM_PARAM_MIN_EXCLUSIVE, "contact normal stiffness (default: materials' kn in series)"},
-  {"ks", HDEM_PARAM_DOUBLE, offsetof(LinearParams, ks), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
-   HDEM_PARAM_MIN_EXCLUSIVE, "contact shear stiffness (default: materials' ks in series)"},
-  {"friction", HDEM_PARAM_DOUBLE, offsetof(LinearParams, friction), "1", HDEM_OPTIONAL, 0,
-   HUGE_VAL, 0, "friction coefficient (default: the smaller of the materials')"},
-  {"damping_normal", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_normal), "1",
-   HDEM_OPTIONAL, 0, HUGE_VAL, 0,
-   "normal dashpot, fraction of critical (default: the materials' mean, else 0)"},
-  {"damping_shear", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_shear), "1",
-   HDEM_OPTIONAL, 0, HUGE_VAL, 0,
-   "shear dashpot, fraction of critical (default: the materials' mean, else 0)"},
-  {NULL}};
+    {"kn", HDEM_PARAM_DOUBLE, offsetof(LinearParams, kn), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "contact normal stiffness (default: materials' kn in series)"},
+    {"ks", HDEM_PARAM_DOUBLE, offsetof(LinearParams, ks), "N/m", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "contact shear stiffness (default: materials' ks in series)"},
+    {"friction", HDEM_PARAM_DOUBLE, offsetof(LinearParams, friction), "1", HDEM_OPTIONAL, 0,
+     HUGE_VAL, 0, "friction coefficient (default: the smaller of the materials')"},
+    {"damping_normal", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_normal), "1",
+     HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+     "normal dashpot, fraction of critical (default: the materials' mean, else 0)"},
+    {"damping_shear", HDEM_PARAM_DOUBLE, offsetof(LinearParams, damping_shear), "1", HDEM_OPTIONAL,
+     0, HUGE_VAL, 0, "shear dashpot, fraction of critical (default: the materials' mean, else 0)"},
+    {NULL}};
 
 static const HdemHistoryField linear_history[] = {
-  {"fs_x", "N", 1}, {"fs_y", "N", 1}, {"fs_z", "N", 1}};
+    {"fs_x", "N", 1}, {"fs_y", "N", 1}, {"fs_z", "N", 1}};
 
 /* Everything a contact of one material pair needs. */
 typedef struct {
-  double kn, ks;   /* N/m */
-  double mu;       /* friction coefficient */
-  double bn, bs;   /* dashpots, fractions of critical */
+  double kn, ks; /* N/m */
+  double mu;     /* friction coefficient */
+  double bn, bs; /* dashpots, fractions of critical */
 } LinearPair;
 
 typedef struct {
@@ -217,19 +216,19 @@ linear_stiffness(void *data, const HdemContactBatch *b, double *kn, double *ks, 
 }
 
 static const HdemContactModelClass linear_class = {
-  .struct_size = sizeof(HdemContactModelClass),
-  .name = "linear",
-  .description = "linear springs in series, total normal force, incremental shear with Coulomb "
-                 "slip, optional dashpots (PFC's linear contact)",
-  .params = linear_params,
-  .params_size = sizeof(LinearParams),
-  .history = linear_history,
-  .n_history = 3,
-  .create = linear_create,
-  .prepare = linear_prepare,
-  .compute = linear_compute,
-  .stiffness = linear_stiffness,
-  .destroy = linear_destroy,
+    .struct_size = sizeof(HdemContactModelClass),
+    .name = "linear",
+    .description = "linear springs in series, total normal force, incremental shear with Coulomb "
+                   "slip, optional dashpots (PFC's linear contact)",
+    .params = linear_params,
+    .params_size = sizeof(LinearParams),
+    .history = linear_history,
+    .n_history = 3,
+    .create = linear_create,
+    .prepare = linear_prepare,
+    .compute = linear_compute,
+    .stiffness = linear_stiffness,
+    .destroy = linear_destroy,
 };
 
 static int

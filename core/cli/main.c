@@ -36,12 +36,12 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
 {
   gboolean quiet = FALSE;
   GOptionEntry entries[] = {
-    {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out, "override a config value", "PATH=VALUE"},
-    {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory", "DIR"},
-    {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out, "extra plugin directories",
-     "DIRS"},
-    {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "no progress bar or messages", NULL},
-    {NULL}};
+      {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out, "override a config value", "PATH=VALUE"},
+      {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory", "DIR"},
+      {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out, "extra plugin directories",
+       "DIRS"},
+      {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "no progress bar or messages", NULL},
+      {NULL}};
   GOptionContext *ctx = g_option_context_new("CONFIG.yaml");
   g_option_context_set_summary(ctx, strcmp(command, "run") == 0
                                         ? "Run an experiment (or its sweep)."
@@ -73,7 +73,8 @@ cmd_run_or_check(int argc, char **argv, gboolean run)
 {
   HdemRunOptions opt = {0};
   char *plugin_path = NULL, *out = NULL, **sets = NULL;
-  int code = parse_run_options(&argc, &argv, run ? "run" : "check", &opt, &plugin_path, &out, &sets);
+  int code =
+      parse_run_options(&argc, &argv, run ? "run" : "check", &opt, &plugin_path, &out, &sets);
   if (code == HDEM_EXIT_OK) code = run ? hdem_cmd_run(&opt) : hdem_cmd_check(&opt);
   g_free(plugin_path);
   g_free(out);
@@ -87,9 +88,9 @@ cmd_list_or_describe(int argc, char **argv, gboolean describe)
   char *plugin_path = NULL;
   gboolean markdown = FALSE;
   GOptionEntry entries[] = {
-    {"plugin-path", 0, 0, G_OPTION_ARG_STRING, &plugin_path, "extra plugin directories", "DIRS"},
-    {"markdown", 0, 0, G_OPTION_ARG_NONE, &markdown, "print Markdown (describe)", NULL},
-    {NULL}};
+      {"plugin-path", 0, 0, G_OPTION_ARG_STRING, &plugin_path, "extra plugin directories", "DIRS"},
+      {"markdown", 0, 0, G_OPTION_ARG_NONE, &markdown, "print Markdown (describe)", NULL},
+      {NULL}};
   GOptionContext *ctx = g_option_context_new(describe ? "NAME" : "");
   g_option_context_set_summary(ctx, describe ? "Print the parameters of a contact model or machine."
                                              : "List the plugins found on the search path.");

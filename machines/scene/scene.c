@@ -14,40 +14,40 @@ typedef struct {
 } SceneParams;
 
 static const HdemParam scene_params[] = {
-  {"balls", HDEM_PARAM_NODE, offsetof(SceneParams, balls), NULL, HDEM_OPTIONAL, 0, 0, 0,
-   "list of {position, radius, material, velocity, angular_velocity, fixed}"},
-  {"walls", HDEM_PARAM_NODE, offsetof(SceneParams, walls), NULL, HDEM_OPTIONAL, 0, 0, 0,
-   "list of walls: {name, type, material, ..., velocity, angular_velocity, pivot}"},
-  {"generate", HDEM_PARAM_NODE, offsetof(SceneParams, generate), NULL, HDEM_OPTIONAL, 0, 0, 0,
-   "list of random fills: {region, count | porosity, radius, radius_max, material, velocity}"},
-  {NULL}};
+    {"balls", HDEM_PARAM_NODE, offsetof(SceneParams, balls), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of {position, radius, material, velocity, angular_velocity, fixed}"},
+    {"walls", HDEM_PARAM_NODE, offsetof(SceneParams, walls), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of walls: {name, type, material, ..., velocity, angular_velocity, pivot}"},
+    {"generate", HDEM_PARAM_NODE, offsetof(SceneParams, generate), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of random fills: {region, count | porosity, radius, radius_max, material, velocity}"},
+    {NULL}};
 
 typedef struct {
   double position[3], velocity[3], angular_velocity[3]; /* m, m/s, rad/s */
   double radius;                                        /* m */
   int32_t material;
-  int fixed;                                            /* velocities prescribed */
+  int fixed; /* velocities prescribed */
 } BallSpec;
 
 #define B(f) offsetof(BallSpec, f)
 static const HdemParam ball_table[] = {
-  {"position", HDEM_PARAM_VEC3, B(position), "m", NULL, 0, 0, 0, "centre"},
-  {"radius", HDEM_PARAM_DOUBLE, B(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "radius"},
-  {"material", HDEM_PARAM_MATERIAL, B(material), NULL, NULL, 0, 0, 0, "material"},
-  {"velocity", HDEM_PARAM_VEC3, B(velocity), "m/s", "[0, 0, 0]", 0, 0, 0, "initial velocity"},
-  {"angular_velocity", HDEM_PARAM_VEC3, B(angular_velocity), "rad/s", "[0, 0, 0]", 0, 0, 0,
-   "initial angular velocity"},
-  {"fixed", HDEM_PARAM_BOOL, B(fixed), NULL, "false", 0, 0, 0,
-   "keep the given velocities whatever the forces"},
-  {NULL}};
+    {"position", HDEM_PARAM_VEC3, B(position), "m", NULL, 0, 0, 0, "centre"},
+    {"radius", HDEM_PARAM_DOUBLE, B(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "radius"},
+    {"material", HDEM_PARAM_MATERIAL, B(material), NULL, NULL, 0, 0, 0, "material"},
+    {"velocity", HDEM_PARAM_VEC3, B(velocity), "m/s", "[0, 0, 0]", 0, 0, 0, "initial velocity"},
+    {"angular_velocity", HDEM_PARAM_VEC3, B(angular_velocity), "rad/s", "[0, 0, 0]", 0, 0, 0,
+     "initial angular velocity"},
+    {"fixed", HDEM_PARAM_BOOL, B(fixed), NULL, "false", 0, 0, 0,
+     "keep the given velocities whatever the forces"},
+    {NULL}};
 
 typedef struct {
   const HdemNode *region;
   int64_t count;
-  double porosity;      /* target porosity, NAN = use count */
-  double radius;        /* m (the smallest when radius_max is given) */
-  double radius_max;    /* m, NAN = all equal */
+  double porosity;   /* target porosity, NAN = use count */
+  double radius;     /* m (the smallest when radius_max is given) */
+  double radius_max; /* m, NAN = all equal */
   int32_t material;
   double velocity[3];   /* m/s */
   double expand_time;   /* s: porosity fills grow to full size over this time */
@@ -56,27 +56,27 @@ typedef struct {
 
 #define F(f) offsetof(FillSpec, f)
 static const HdemParam fill_table[] = {
-  {"region", HDEM_PARAM_NODE, F(region), NULL, NULL, 0, 0, 0,
-   "{type: box, lo, hi} or {type: cylinder, base, axis, radius, height}"},
-  {"count", HDEM_PARAM_INT, F(count), NULL, HDEM_OPTIONAL, 1, 1e8, 0, "number of balls"},
-  {"porosity", HDEM_PARAM_DOUBLE, F(porosity), "1", HDEM_OPTIONAL, 0, 1,
-   HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE,
-   "target porosity instead of a count (PFC radius expansion)"},
-  {"radius", HDEM_PARAM_DOUBLE, F(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "ball radius (the smallest, when radius_max is given)"},
-  {"radius_max", HDEM_PARAM_DOUBLE, F(radius_max), "m", HDEM_OPTIONAL, 0, HUGE_VAL,
-   HDEM_PARAM_MIN_EXCLUSIVE, "largest radius: radii uniform in [radius, radius_max]"},
-  {"material", HDEM_PARAM_MATERIAL, F(material), NULL, NULL, 0, 0, 0, "material"},
-  {"velocity", HDEM_PARAM_VEC3, F(velocity), "m/s", "[0, 0, 0]", 0, 0, 0, "initial velocity"},
-  {"expand_time", HDEM_PARAM_DOUBLE, F(expand_time), "s", "0.01 s", 0, HUGE_VAL, 0,
-   "porosity fills: time over which the radii grow to full size"},
-  {"max_attempts", HDEM_PARAM_INT, F(max_attempts), NULL, "2000", 1, 1e9, 0,
-   "placement attempts per ball before giving up"},
-  {NULL}};
+    {"region", HDEM_PARAM_NODE, F(region), NULL, NULL, 0, 0, 0,
+     "{type: box, lo, hi} or {type: cylinder, base, axis, radius, height}"},
+    {"count", HDEM_PARAM_INT, F(count), NULL, HDEM_OPTIONAL, 1, 1e8, 0, "number of balls"},
+    {"porosity", HDEM_PARAM_DOUBLE, F(porosity), "1", HDEM_OPTIONAL, 0, 1,
+     HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE,
+     "target porosity instead of a count (PFC radius expansion)"},
+    {"radius", HDEM_PARAM_DOUBLE, F(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "ball radius (the smallest, when radius_max is given)"},
+    {"radius_max", HDEM_PARAM_DOUBLE, F(radius_max), "m", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "largest radius: radii uniform in [radius, radius_max]"},
+    {"material", HDEM_PARAM_MATERIAL, F(material), NULL, NULL, 0, 0, 0, "material"},
+    {"velocity", HDEM_PARAM_VEC3, F(velocity), "m/s", "[0, 0, 0]", 0, 0, 0, "initial velocity"},
+    {"expand_time", HDEM_PARAM_DOUBLE, F(expand_time), "s", "0.01 s", 0, HUGE_VAL, 0,
+     "porosity fills: time over which the radii grow to full size"},
+    {"max_attempts", HDEM_PARAM_INT, F(max_attempts), NULL, "2000", 1, 1e9, 0,
+     "placement attempts per ball before giving up"},
+    {NULL}};
 
 typedef struct {
-  int type;            /* 0 box, 1 cylinder */
-  double lo[3], hi[3]; /* box corners (m) */
+  int type;                /* 0 box, 1 cylinder */
+  double lo[3], hi[3];     /* box corners (m) */
   double base[3], axis[3]; /* cylinder (m, unit) */
   double radius, height;   /* cylinder (m) */
 } RegionSpec;
@@ -84,19 +84,19 @@ typedef struct {
 static const char *const region_types[] = {"box", "cylinder", NULL};
 #define R(f) offsetof(RegionSpec, f)
 static const HdemParam box_table[] = {
-  {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-  {"lo", HDEM_PARAM_VEC3, R(lo), "m", NULL, 0, 0, 0, "lower corner"},
-  {"hi", HDEM_PARAM_VEC3, R(hi), "m", NULL, 0, 0, 0, "upper corner"},
-  {NULL}};
+    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
+    {"lo", HDEM_PARAM_VEC3, R(lo), "m", NULL, 0, 0, 0, "lower corner"},
+    {"hi", HDEM_PARAM_VEC3, R(hi), "m", NULL, 0, 0, 0, "upper corner"},
+    {NULL}};
 static const HdemParam cylinder_table[] = {
-  {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-  {"base", HDEM_PARAM_VEC3, R(base), "m", NULL, 0, 0, 0, "centre of the base"},
-  {"axis", HDEM_PARAM_VEC3, R(axis), "1", "[0, 0, 1]", 0, 0, 0, "axis direction"},
-  {"radius", HDEM_PARAM_DOUBLE, R(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "radius"},
-  {"height", HDEM_PARAM_DOUBLE, R(height), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-   "height"},
-  {NULL}};
+    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
+    {"base", HDEM_PARAM_VEC3, R(base), "m", NULL, 0, 0, 0, "centre of the base"},
+    {"axis", HDEM_PARAM_VEC3, R(axis), "1", "[0, 0, 1]", 0, 0, 0, "axis direction"},
+    {"radius", HDEM_PARAM_DOUBLE, R(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "radius"},
+    {"height", HDEM_PARAM_DOUBLE, R(height), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "height"},
+    {NULL}};
 
 /* A porosity fill still growing to full size. */
 typedef struct {
@@ -143,10 +143,12 @@ static int
 scene_balls(HdemSim *sim, const HdemNode *list)
 {
   if (!list) return HDEM_OK;
-  if (host->node_kind(list) != HDEM_NODE_SEQ) return host->node_error(sim, list, "expected a list of balls");
+  if (host->node_kind(list) != HDEM_NODE_SEQ)
+    return host->node_error(sim, list, "expected a list of balls");
   for (size_t k = 0; k < host->node_len(list); k++) {
     BallSpec s;
-    if (host->node_read(sim, host->node_item(list, k), ball_table, &s) != HDEM_OK) return HDEM_ERROR;
+    if (host->node_read(sim, host->node_item(list, k), ball_table, &s) != HDEM_OK)
+      return HDEM_ERROR;
     HdemBallInit b = {sizeof b};
     memcpy(b.position, s.position, sizeof b.position);
     memcpy(b.velocity, s.velocity, sizeof b.velocity);
@@ -164,7 +166,8 @@ static int
 scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
 {
   if (!list) return HDEM_OK;
-  if (host->node_kind(list) != HDEM_NODE_SEQ) return host->node_error(sim, list, "expected a list of fills");
+  if (host->node_kind(list) != HDEM_NODE_SEQ)
+    return host->node_error(sim, list, "expected a list of fills");
   size_t n = host->node_len(list);
   self->growth = host->alloc(n * sizeof *self->growth);
   for (size_t k = 0; k < n; k++) {
@@ -196,9 +199,11 @@ scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
       gr->factor = g.expand_factor;
       gr->expand_time = s.expand_time;
       gr->radius = host->alloc((size_t)g.placed * sizeof(double));
-      for (int64_t b = 0; b < g.placed; b++) gr->radius[b] = v.radius[g.first + b] * g.expand_factor;
+      for (int64_t b = 0; b < g.placed; b++)
+        gr->radius[b] = v.radius[g.first + b] * g.expand_factor;
       if (s.expand_time == 0.0)
-        for (int64_t b = 0; b < g.placed; b++) host->ball_set_radius(sim, g.first + b, gr->radius[b]);
+        for (int64_t b = 0; b < g.placed; b++)
+          host->ball_set_radius(sim, g.first + b, gr->radius[b]);
     }
   }
   return HDEM_OK;
@@ -249,15 +254,15 @@ scene_destroy(void *data)
 }
 
 static const HdemMachineClass scene_class = {
-  .struct_size = sizeof(HdemMachineClass),
-  .name = "scene",
-  .description = "generic experiment: explicit balls, walls with constant motion, random fills; "
-                 "runs until solver.duration",
-  .params = scene_params,
-  .params_size = sizeof(SceneParams),
-  .create = scene_create,
-  .pre_step = scene_pre_step,
-  .destroy = scene_destroy,
+    .struct_size = sizeof(HdemMachineClass),
+    .name = "scene",
+    .description = "generic experiment: explicit balls, walls with constant motion, random fills; "
+                   "runs until solver.duration",
+    .params = scene_params,
+    .params_size = sizeof(SceneParams),
+    .create = scene_create,
+    .pre_step = scene_pre_step,
+    .destroy = scene_destroy,
 };
 
 static int

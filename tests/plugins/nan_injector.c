@@ -7,16 +7,16 @@
 static const HdemHost *host;
 
 typedef struct {
-  int64_t step;       /* step at whose end the velocity becomes NaN */
-  int32_t material;   /* material of the ball */
+  int64_t step;     /* step at whose end the velocity becomes NaN */
+  int32_t material; /* material of the ball */
 } NanParams;
 
 static const HdemParam nan_params[] = {
-  {"step", HDEM_PARAM_INT, offsetof(NanParams, step), NULL, NULL, 1, 1e12, 0,
-   "the step at whose end the ball's velocity becomes NaN"},
-  {"material", HDEM_PARAM_MATERIAL, offsetof(NanParams, material), NULL, NULL, 0, 0, 0,
-   "material of the ball"},
-  {NULL}};
+    {"step", HDEM_PARAM_INT, offsetof(NanParams, step), NULL, NULL, 1, 1e12, 0,
+     "the step at whose end the ball's velocity becomes NaN"},
+    {"material", HDEM_PARAM_MATERIAL, offsetof(NanParams, material), NULL, NULL, 0, 0, 0,
+     "material of the ball"},
+    {NULL}};
 
 typedef struct {
   int64_t step;
@@ -55,14 +55,14 @@ nan_destroy(void *data)
 }
 
 static const HdemMachineClass nan_class = {
-  .struct_size = sizeof(HdemMachineClass),
-  .name = "nan_injector",
-  .description = "test machine: one ball whose velocity becomes NaN at a given step",
-  .params = nan_params,
-  .params_size = sizeof(NanParams),
-  .create = nan_create,
-  .end_of_step = nan_end_of_step,
-  .destroy = nan_destroy,
+    .struct_size = sizeof(HdemMachineClass),
+    .name = "nan_injector",
+    .description = "test machine: one ball whose velocity becomes NaN at a given step",
+    .params = nan_params,
+    .params_size = sizeof(NanParams),
+    .create = nan_create,
+    .end_of_step = nan_end_of_step,
+    .destroy = nan_destroy,
 };
 
 static int

@@ -43,15 +43,16 @@ extern "C" {
 
 /* A build fingerprint: the parts of the C implementation the ABI depends
  * on. A plugin compiled with another data model or byte order is refused. */
-#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) &&                                    \
+    __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
 #define HDEM_ABI_BIG_ENDIAN 1u
 #else
 #define HDEM_ABI_BIG_ENDIAN 0u
 #endif
 #define HDEM_ABI_FINGERPRINT                                                                       \
-  ((uint64_t)sizeof(void *) | (uint64_t)sizeof(size_t) << 8 | (uint64_t)sizeof(double) << 16 |   \
+  ((uint64_t)sizeof(void *) | (uint64_t)sizeof(size_t) << 8 | (uint64_t)sizeof(double) << 16 |     \
    (uint64_t)sizeof(long) << 24 | (uint64_t)sizeof(int) << 32 |                                    \
-   (uint64_t)_Alignof(double) << 40 | (uint64_t)HDEM_ABI_BIG_ENDIAN << 48 |                       \
+   (uint64_t) _Alignof(double) << 40 | (uint64_t)HDEM_ABI_BIG_ENDIAN << 48 |                       \
    (uint64_t)HDEM_ABI_MAJOR << 56)
 
 #if defined(_WIN32)
@@ -67,12 +68,12 @@ typedef struct HdemNode HdemNode;           /* opaque: one node of the experimen
 typedef struct HdemSweep HdemSweep;         /* opaque: the finished members of a sweep */
 
 typedef struct HdemPluginInfo {
-  size_t struct_size;     /* sizeof(HdemPluginInfo) as the plugin saw it */
-  uint32_t abi_major;     /* HDEM_ABI_MAJOR the plugin was built against */
-  uint32_t abi_minor;     /* HDEM_ABI_MINOR the plugin was built against */
-  uint64_t fingerprint;   /* HDEM_ABI_FINGERPRINT of the plugin's compiler */
-  const char *name;       /* must equal the file stem: "linear" for linear.so */
-  const char *version;    /* the plugin's own version, free form */
+  size_t struct_size;      /* sizeof(HdemPluginInfo) as the plugin saw it */
+  uint32_t abi_major;      /* HDEM_ABI_MAJOR the plugin was built against */
+  uint32_t abi_minor;      /* HDEM_ABI_MINOR the plugin was built against */
+  uint64_t fingerprint;    /* HDEM_ABI_FINGERPRINT of the plugin's compiler */
+  const char *name;        /* must equal the file stem: "linear" for linear.so */
+  const char *version;     /* the plugin's own version, free form */
   const char *description; /* one line */
   /* Called once after the checks pass. Registers classes through
    * host->register_contact_model / host->register_machine. Returns
@@ -81,18 +82,13 @@ typedef struct HdemPluginInfo {
 } HdemPluginInfo;
 
 /* Put this once in a plugin's source file. */
-#define HDEM_PLUGIN_DEFINE(name_, version_, description_, init_)                                  \
-  HDEM_EXPORT const HdemPluginInfo *HDEM_PLUGIN_ENTRY(void);                                      \
+#define HDEM_PLUGIN_DEFINE(name_, version_, description_, init_)                                   \
+  HDEM_EXPORT const HdemPluginInfo *HDEM_PLUGIN_ENTRY(void);                                       \
   const HdemPluginInfo *HDEM_PLUGIN_ENTRY(void)                                                    \
   {                                                                                                \
-    static const HdemPluginInfo info = {sizeof(HdemPluginInfo),                                   \
-                                        HDEM_ABI_MAJOR,                                           \
-                                        HDEM_ABI_MINOR,                                           \
-                                        HDEM_ABI_FINGERPRINT,                                     \
-                                        name_,                                                    \
-                                        version_,                                                 \
-                                        description_,                                             \
-                                        init_};                                                   \
+    static const HdemPluginInfo info = {sizeof(HdemPluginInfo), HDEM_ABI_MAJOR, HDEM_ABI_MINOR,    \
+                                        HDEM_ABI_FINGERPRINT,   name_,          version_,          \
+                                        description_,           init_};                            \
     return &info;                                                                                  \
   }
 
@@ -103,14 +99,14 @@ enum { HDEM_OK = 0, HDEM_ERROR = 1 };
 /* ---------------------------------------------------------------------- */
 
 typedef enum HdemParamType {
-  HDEM_PARAM_DOUBLE = 1, /* double: a quantity in the SI unit `unit` */
-  HDEM_PARAM_INT,        /* int64_t */
-  HDEM_PARAM_BOOL,       /* int: 0 or 1 */
-  HDEM_PARAM_STRING,     /* const char *, owned by the host for the run */
-  HDEM_PARAM_CHOICE,     /* int: index into `choices` */
-  HDEM_PARAM_VEC3,       /* double[3]: three quantities in `unit` */
-  HDEM_PARAM_MATERIAL,   /* int32_t: index of a material named in `materials:` */
-  HDEM_PARAM_NODE,       /* const HdemNode *: a raw subtree the plugin reads itself */
+  HDEM_PARAM_DOUBLE = 1,       /* double: a quantity in the SI unit `unit` */
+  HDEM_PARAM_INT,              /* int64_t */
+  HDEM_PARAM_BOOL,             /* int: 0 or 1 */
+  HDEM_PARAM_STRING,           /* const char *, owned by the host for the run */
+  HDEM_PARAM_CHOICE,           /* int: index into `choices` */
+  HDEM_PARAM_VEC3,             /* double[3]: three quantities in `unit` */
+  HDEM_PARAM_MATERIAL,         /* int32_t: index of a material named in `materials:` */
+  HDEM_PARAM_NODE,             /* const HdemNode *: a raw subtree the plugin reads itself */
   HDEM_PARAM_QUANTITY_OR_STEPS /* double: a time ("0.05 s", > 0) or a step count (bare
                                   integer, stored negated: -100 = every 100 steps) */
 } HdemParamType;
@@ -126,16 +122,16 @@ enum {
 #define HDEM_OPTIONAL "~"
 
 typedef struct HdemParam {
-  const char *name;  /* key in the YAML map; NULL ends the table */
+  const char *name; /* key in the YAML map; NULL ends the table */
   HdemParamType type;
-  size_t offset;     /* offsetof(the plugin's params struct, field) */
-  const char *unit;  /* SI unit giving the dimension: "m", "Pa/m", "kg/m^3", "rad/s";
-                        "1" for a dimensionless number; NULL for non-quantities */
-  const char *def;   /* default written as YAML ("2 mm", "0.7", "[0, 0, 0]", "inner");
-                        NULL = required; HDEM_OPTIONAL = optional without default */
-  double min, max;   /* inclusive range, checked only when min < max */
-  unsigned flags;    /* HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE */
-  const char *doc;   /* one line for `hempdem describe` and the config reference */
+  size_t offset;              /* offsetof(the plugin's params struct, field) */
+  const char *unit;           /* SI unit giving the dimension: "m", "Pa/m", "kg/m^3", "rad/s";
+                                 "1" for a dimensionless number; NULL for non-quantities */
+  const char *def;            /* default written as YAML ("2 mm", "0.7", "[0, 0, 0]", "inner");
+                                 NULL = required; HDEM_OPTIONAL = optional without default */
+  double min, max;            /* inclusive range, checked only when min < max */
+  unsigned flags;             /* HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE */
+  const char *doc;            /* one line for `hempdem describe` and the config reference */
   const char *const *choices; /* CHOICE: NULL-terminated list of allowed words */
 } HdemParam;
 
@@ -174,54 +170,54 @@ typedef struct HdemHistoryField {
  * several threads on disjoint batches. */
 typedef struct HdemContactBatch {
   size_t struct_size;
-  size_t n;                       /* contacts in this batch */
-  double dt;                      /* time step (s) */
-  double time;                    /* simulated time at the end of this step (s) */
-  const double *nx, *ny, *nz;     /* unit normal, i -> j */
-  const double *overlap;          /* m, > 0 when touching */
-  const double *vx, *vy, *vz;     /* relative velocity at the contact point (m/s) */
-  const double *wx, *wy, *wz;     /* relative angular velocity (rad/s) */
-  const double *ri, *rj;          /* radii (m); rj = 0 for walls */
-  const double *mass_i, *mass_j;  /* masses (kg); INFINITY for walls and fixed balls */
-  const int32_t *pair;            /* index of the material pair given to prepare() */
-  double *const *history;         /* history[f][k]: field f of contact k */
-  double *fx, *fy, *fz;           /* OUT: force on i (N) */
-  double *mix, *miy, *miz;        /* OUT: extra moment on i (N m); NULL unless the class has
-                                     HDEM_MODEL_MOMENTS */
-  double *mjx, *mjy, *mjz;        /* OUT: extra moment on j (N m); as above */
-  int32_t *status;                /* OUT: 0 = intact; bond models write k > 0 for a break in
-                                     mode break_modes[k-1] (the host then deletes the bond) */
-  double *energy;                 /* OUT or NULL: elastic energy stored in the contact (J) */
-  double *dissipation;            /* OUT or NULL: energy dissipated in this step (J) by
-                                     friction slip and viscous damping (>= 0) */
+  size_t n;                      /* contacts in this batch */
+  double dt;                     /* time step (s) */
+  double time;                   /* simulated time at the end of this step (s) */
+  const double *nx, *ny, *nz;    /* unit normal, i -> j */
+  const double *overlap;         /* m, > 0 when touching */
+  const double *vx, *vy, *vz;    /* relative velocity at the contact point (m/s) */
+  const double *wx, *wy, *wz;    /* relative angular velocity (rad/s) */
+  const double *ri, *rj;         /* radii (m); rj = 0 for walls */
+  const double *mass_i, *mass_j; /* masses (kg); INFINITY for walls and fixed balls */
+  const int32_t *pair;           /* index of the material pair given to prepare() */
+  double *const *history;        /* history[f][k]: field f of contact k */
+  double *fx, *fy, *fz;          /* OUT: force on i (N) */
+  double *mix, *miy, *miz;       /* OUT: extra moment on i (N m); NULL unless the class has
+                                    HDEM_MODEL_MOMENTS */
+  double *mjx, *mjy, *mjz;       /* OUT: extra moment on j (N m); as above */
+  int32_t *status;               /* OUT: 0 = intact; bond models write k > 0 for a break in
+                                    mode break_modes[k-1] (the host then deletes the bond) */
+  double *energy;                /* OUT or NULL: elastic energy stored in the contact (J) */
+  double *dissipation;           /* OUT or NULL: energy dissipated in this step (J) by
+                                    friction slip and viscous damping (>= 0) */
 } HdemContactBatch;
 
 /* The material pairs one model instance handles, given to prepare(). */
 typedef struct HdemMaterialPair {
-  int32_t a, b;     /* material indices (host->material_* functions) */
-  int wall;         /* 1 when b is the material of a wall (ball-wall contacts) */
+  int32_t a, b; /* material indices (host->material_* functions) */
+  int wall;     /* 1 when b is the material of a wall (ball-wall contacts) */
 } HdemMaterialPair;
 
 enum {
-  HDEM_MODEL_BOND = 1u << 0,      /* pairs persist from installation until broken, independent
-                                     of overlap, and act beside the pair's proximity model */
-  HDEM_MODEL_MOMENTS = 1u << 1,   /* compute() writes the moment arrays */
-  HDEM_MODEL_NONLINEAR = 1u << 2  /* stiffness depends on the state: `auto` time steps are
-                                     re-estimated at every neighbour rebuild */
+  HDEM_MODEL_BOND = 1u << 0,     /* pairs persist from installation until broken, independent
+                                    of overlap, and act beside the pair's proximity model */
+  HDEM_MODEL_MOMENTS = 1u << 1,  /* compute() writes the moment arrays */
+  HDEM_MODEL_NONLINEAR = 1u << 2 /* stiffness depends on the state: `auto` time steps are
+                                    re-estimated at every neighbour rebuild */
 };
 
 typedef struct HdemContactModelClass {
-  size_t struct_size;       /* sizeof(HdemContactModelClass) */
-  const char *name;         /* the name users write in `model:` */
-  const char *description;  /* one line */
-  uint32_t flags;           /* HDEM_MODEL_* */
-  const HdemParam *params;  /* table for `contacts[*].params` / `bonds.*.params`, or NULL */
-  size_t params_size;       /* sizeof the struct `params` fills */
-  const HdemParam *material_keys; /* material keys this model reads beyond the host's
-                                     (`unit` and `doc` used), or NULL */
+  size_t struct_size;              /* sizeof(HdemContactModelClass) */
+  const char *name;                /* the name users write in `model:` */
+  const char *description;         /* one line */
+  uint32_t flags;                  /* HDEM_MODEL_* */
+  const HdemParam *params;         /* table for `contacts[*].params` / `bonds.*.params`, or NULL */
+  size_t params_size;              /* sizeof the struct `params` fills */
+  const HdemParam *material_keys;  /* material keys this model reads beyond the host's
+                                      (`unit` and `doc` used), or NULL */
   const HdemHistoryField *history; /* per-contact history fields */
   uint32_t n_history;
-  const char *const *break_modes;  /* bond models: NULL-terminated names of break modes */
+  const char *const *break_modes; /* bond models: NULL-terminated names of break modes */
 
   /* Parse: `params` is the filled params struct. Returns the instance or
    * NULL after host->error(). */
@@ -235,8 +231,7 @@ typedef struct HdemContactModelClass {
    * the rotational stiffness (N m/rad) beyond ks * lever arm^2, and ks[k] the
    * shear stiffness (N/m). A contact with overlap <= 0 is a probe for a ball
    * with no contacts yet: return the stiffness the contact will reach. */
-  void (*stiffness)(void *self, const HdemContactBatch *batch, double *kn, double *ks,
-                    double *kr);
+  void (*stiffness)(void *self, const HdemContactBatch *batch, double *kn, double *ks, double *kr);
   void (*destroy)(void *self);
 } HdemContactModelClass;
 
@@ -249,11 +244,11 @@ typedef struct HdemContactModelClass {
  * set of non-NULL hooks is the hook mask, read once at load (as LAMMPS's
  * fix setmask() is). Hooks return HDEM_OK, or HDEM_ERROR after host->error(). */
 typedef struct HdemMachineClass {
-  size_t struct_size;       /* sizeof(HdemMachineClass) */
-  const char *name;         /* the name users write in `machine.plugin` */
-  const char *description;  /* one line */
-  const HdemParam *params;  /* table for `machine.params`, or NULL */
-  size_t params_size;       /* sizeof the struct `params` fills */
+  size_t struct_size;      /* sizeof(HdemMachineClass) */
+  const char *name;        /* the name users write in `machine.plugin` */
+  const char *description; /* one line */
+  const HdemParam *params; /* table for `machine.params`, or NULL */
+  size_t params_size;      /* sizeof the struct `params` fills */
 
   /* setup: build walls, balls and bonds; declare quantities. */
   void *(*create)(HdemSim *sim, const void *params);
@@ -298,15 +293,15 @@ typedef struct HdemBallInit {
  * host->ball_set_radius. */
 typedef struct HdemBallView {
   size_t struct_size;
-  int64_t n;           /* number of balls */
-  const int64_t *id;   /* stable id (never reused in a run) */
-  double (*x)[3];      /* position (m) */
-  double (*v)[3];      /* velocity (m/s) */
-  double (*w)[3];      /* angular velocity (rad/s) */
-  const double (*f)[3]; /* contact + body force of the last evaluation (N) */
-  const double (*t)[3]; /* moment of the last evaluation (N m) */
-  const double *radius; /* m */
-  const double *mass;   /* kg */
+  int64_t n;             /* number of balls */
+  const int64_t *id;     /* stable id (never reused in a run) */
+  double (*x)[3];        /* position (m) */
+  double (*v)[3];        /* velocity (m/s) */
+  double (*w)[3];        /* angular velocity (rad/s) */
+  const double (*f)[3];  /* contact + body force of the last evaluation (N) */
+  const double (*t)[3];  /* moment of the last evaluation (N m) */
+  const double *radius;  /* m */
+  const double *mass;    /* kg */
   const double *inertia; /* kg m^2 (sphere: 2/5 m r^2) */
   const int32_t *material;
   const int64_t *cluster; /* cluster id, -1 = free */
@@ -327,12 +322,12 @@ typedef enum HdemPrimitiveType {
 typedef struct HdemPrimitive {
   size_t struct_size;
   HdemPrimitiveType type;
-  double p[3];  /* see HdemPrimitiveType (m) */
-  double n[3];  /* unit normal or axis */
-  double u[3];  /* rectangle axis (unit) or segment end / triangle corner (m) */
-  double q[3];  /* triangle third corner (m) */
-  double a, b;  /* sizes (m), see HdemPrimitiveType */
-  int side;     /* cylinder: -1 = balls inside (inner), +1 = outside (outer) */
+  double p[3]; /* see HdemPrimitiveType (m) */
+  double n[3]; /* unit normal or axis */
+  double u[3]; /* rectangle axis (unit) or segment end / triangle corner (m) */
+  double q[3]; /* triangle third corner (m) */
+  double a, b; /* sizes (m), see HdemPrimitiveType */
+  int side;    /* cylinder: -1 = balls inside (inner), +1 = outside (outer) */
 } HdemPrimitive;
 
 /* The state of a wall body. Force and moment are what the balls exert on
@@ -356,17 +351,17 @@ typedef enum HdemRegionType { HDEM_REGION_BOX = 1, HDEM_REGION_CYLINDER } HdemRe
 typedef struct HdemRegion {
   size_t struct_size;
   HdemRegionType type;
-  double lo[3], hi[3];  /* box corners (m) */
-  double base[3];       /* cylinder base centre (m) */
-  double axis[3];       /* cylinder axis (unit) */
+  double lo[3], hi[3];   /* box corners (m) */
+  double base[3];        /* cylinder base centre (m) */
+  double axis[3];        /* cylinder axis (unit) */
   double radius, height; /* cylinder (m) */
 } HdemRegion;
 
 typedef struct HdemGenerate {
   size_t struct_size;
   HdemRegion region;
-  int64_t count;        /* balls to place; 0 = from porosity */
-  double porosity;      /* target porosity when count == 0 (PFC radius expansion) */
+  int64_t count;                 /* balls to place; 0 = from porosity */
+  double porosity;               /* target porosity when count == 0 (PFC radius expansion) */
   double radius_min, radius_max; /* uniform radius distribution (m) */
   int32_t material;
   int64_t cluster;      /* -1 */
@@ -379,13 +374,13 @@ typedef struct HdemGenerate {
 } HdemGenerate;
 
 typedef enum HdemEnergy {
-  HDEM_ENERGY_KINETIC = 1, /* 1/2 sum m v^2 + I w^2 (J) */
-  HDEM_ENERGY_STRAIN,      /* elastic energy in contacts and bonds (J) */
-  HDEM_ENERGY_BOND,        /* the bond part of strain (J) */
-  HDEM_ENERGY_POTENTIAL,   /* gravitational, -sum m g.x (J) */
-  HDEM_ENERGY_DAMPING,     /* dissipated by local damping since the start (J) */
+  HDEM_ENERGY_KINETIC = 1,         /* 1/2 sum m v^2 + I w^2 (J) */
+  HDEM_ENERGY_STRAIN,              /* elastic energy in contacts and bonds (J) */
+  HDEM_ENERGY_BOND,                /* the bond part of strain (J) */
+  HDEM_ENERGY_POTENTIAL,           /* gravitational, -sum m g.x (J) */
+  HDEM_ENERGY_DAMPING,             /* dissipated by local damping since the start (J) */
   HDEM_ENERGY_CONTACT_DISSIPATION, /* dissipated in contacts (friction, viscous) (J) */
-  HDEM_ENERGY_BOUNDARY     /* work done by walls on the balls since the start (J) */
+  HDEM_ENERGY_BOUNDARY             /* work done by walls on the balls since the start (J) */
 } HdemEnergy;
 
 /* A quantity a machine publishes. `out` receives dims values (1 or 3).
@@ -394,9 +389,9 @@ typedef enum HdemEnergy {
 typedef int (*HdemQuantityFn)(void *data, HdemSim *sim, int64_t select, double *out);
 
 enum {
-  HDEM_QUANTITY_RECORD = 1u << 0,   /* always recorded as a history of the same name */
-  HDEM_QUANTITY_BY_BALL = 1u << 1,  /* history entries must give `id:` */
-  HDEM_QUANTITY_BY_WALL = 1u << 2   /* history entries must give `wall:` */
+  HDEM_QUANTITY_RECORD = 1u << 0,  /* always recorded as a history of the same name */
+  HDEM_QUANTITY_BY_BALL = 1u << 1, /* history entries must give `id:` */
+  HDEM_QUANTITY_BY_WALL = 1u << 2  /* history entries must give `wall:` */
 };
 
 typedef enum HdemNodeKind {
@@ -426,8 +421,7 @@ struct HdemHost {
   /* errors and messages; sim may be NULL inside init. error() returns
    * HDEM_ERROR so `return host->error(sim, "...")` reads naturally. */
   int (*error)(HdemSim *sim, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-  void (*log)(HdemSim *sim, int level, const char *fmt, ...)
-      __attribute__((format(printf, 3, 4)));
+  void (*log)(HdemSim *sim, int level, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
   /* a warning kept in summary.json (deduplicated by text) */
   void (*warn)(HdemSim *sim, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
@@ -437,11 +431,11 @@ struct HdemHost {
 
   /* experiment-file nodes */
   HdemNodeKind (*node_kind)(const HdemNode *node);
-  size_t (*node_len)(const HdemNode *node);                        /* SEQ/MAP entries */
-  const HdemNode *(*node_item)(const HdemNode *node, size_t i);    /* SEQ item / MAP value */
-  const char *(*node_key)(const HdemNode *node, size_t i);         /* MAP key */
+  size_t (*node_len)(const HdemNode *node);                          /* SEQ/MAP entries */
+  const HdemNode *(*node_item)(const HdemNode *node, size_t i);      /* SEQ item / MAP value */
+  const char *(*node_key)(const HdemNode *node, size_t i);           /* MAP key */
   const HdemNode *(*node_get)(const HdemNode *map, const char *key); /* NULL if absent */
-  const char *(*node_text)(const HdemNode *node);                  /* SCALAR text */
+  const char *(*node_text)(const HdemNode *node);                    /* SCALAR text */
   /* validate a MAP against a table and fill `out` (unknown keys, ranges, units) */
   int (*node_read)(HdemSim *sim, const HdemNode *map, const HdemParam *table, void *out);
   /* a scalar quantity in SI unit `unit` */
@@ -468,9 +462,9 @@ struct HdemHost {
   int (*material_get)(HdemSim *sim, int32_t material, const char *key, double *value);
 
   /* balls */
-  int64_t (*ball_add)(HdemSim *sim, const HdemBallInit *init); /* index, or -1 on error */
-  void (*ball_view)(HdemSim *sim, HdemBallView *view);          /* set view->struct_size */
-  int64_t (*ball_index)(HdemSim *sim, int64_t id);              /* -1 if not here */
+  int64_t (*ball_add)(HdemSim *sim, const HdemBallInit *init);         /* index, or -1 on error */
+  void (*ball_view)(HdemSim *sim, HdemBallView *view);                 /* set view->struct_size */
+  int64_t (*ball_index)(HdemSim *sim, int64_t id);                     /* -1 if not here */
   void (*ball_set_radius)(HdemSim *sim, int64_t index, double radius); /* rescales mass */
   void (*ball_remove)(HdemSim *sim, int64_t index); /* takes effect at the end of the step */
   int (*generate)(HdemSim *sim, HdemGenerate *spec);
