@@ -50,7 +50,7 @@ plugin_kwargs = {
   'install_dir' : plugin_dir,
 }
 # the plugins of this tree; a build tree finds them without installing
-contact_model_names = ['linear']
+contact_model_names = ['linear', 'parallel_bond', 'hertz_mindlin']
 machine_names = ['scene']
 build_plugin_dirs = []
 foreach name : contact_model_names

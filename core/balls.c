@@ -23,6 +23,8 @@ hdem_balls_clear(HdemBalls *b)
   g_free(b->inertia);
   g_free(b->material);
   g_free(b->cluster);
+  g_free(b->clump);
+  g_free(b->rel);
   g_free(b->flags);
   g_free(b->doomed);
   hdem_balls_init(b);
@@ -46,6 +48,8 @@ balls_reserve(HdemBalls *b, gint64 need)
   GROW(inertia, cap);
   GROW(material, cap);
   GROW(cluster, cap);
+  GROW(clump, cap);
+  GROW(rel, cap);
   GROW(flags, cap);
   GROW(doomed, cap);
   b->cap = cap;
@@ -66,6 +70,7 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
   b->inertia[i] = 0.4 * mass * radius * radius;
   b->material[i] = material;
   b->cluster[i] = -1;
+  b->clump[i] = -1;
   b->flags[i] = 0;
   b->doomed[i] = FALSE;
   return i;
@@ -96,6 +101,8 @@ hdem_balls_sweep(HdemBalls *b, gint64 *map)
       MOVE(inertia);
       MOVE(material);
       MOVE(cluster);
+      MOVE(clump);
+      MOVE3(rel);
       MOVE(flags);
       b->doomed[k] = FALSE;
     }

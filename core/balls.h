@@ -21,6 +21,8 @@ typedef struct {
   double *inertia;   /* moment of inertia about the centre (kg m^2) */
   int32_t *material; /* index into the material table */
   int64_t *cluster;  /* cluster id, -1 for a free ball */
+  int64_t *clump;    /* index of the clump the ball is a member of, -1 for none */
+  double (*rel)[3];  /* clump members: centre in the clump's body frame (m) */
   uint32_t *flags;   /* HDEM_BALL_* */
   gboolean *doomed;  /* marked by ball_remove, swept at the end of the step */
   gint64 n_doomed;   /* balls marked for removal */

@@ -258,6 +258,7 @@ setup_models(HdemSim *sim, const TopLevel *top, const HdemRegistry *reg, GError 
     hdem_params_clear(bond_table, &b);
     if (!m) return FALSE;
     m->between[0] = m->between[1] = -1;
+    m->name = g_strdup(name);
   }
   return TRUE;
 }
@@ -431,6 +432,13 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
   ok = ok && add_model_material_keys(sim, &top, reg, error);
   ok = ok && hdem_materials_read(&sim->materials, top.materials, error);
   ok = ok && setup_models(sim, &top, reg, error);
+  if (ok) {
+    guint nh = 0;
+    for (guint m = sim->n_contact_models; m < sim->models->len; m++)
+      nh = MAX(nh, ((HdemModel *)g_ptr_array_index(sim->models, m))->cls->n_history);
+    hdem_bonds_clear(&sim->bonds);
+    hdem_bonds_init(&sim->bonds, nh);
+  }
   ok = ok && setup_solver(sim, top.solver, error);
   ok = ok && setup_output(sim, top.output, error);
   if (ok) hdem_quantities_register_builtin(sim);
@@ -452,6 +460,16 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
                   "%s: solver.timestep: auto needs balls with a contact model; give a time step",
                   path);
       ok = FALSE;
+    }
+    if (ok && sim->dt_mode == HDEM_DT_FIXED) {
+      double crit = hdem_sim_critical_timestep(sim, error);
+      ok = crit >= 0;
+      if (ok && sim->dt > crit)
+        hdem_sim_warn(sim,
+                      "solver.timestep %g s is larger than the critical time step %g s the "
+                      "contact stiffness allows: expect the run to blow up (use timestep: auto "
+                      "or a smaller step)",
+                      sim->dt, crit);
     }
     sim->at_rest = TRUE;
     ok = ok && hdem_sim_forces(sim, error);

@@ -57,10 +57,12 @@ hdem_batch_free(HdemBatchBuf *bb)
 /* Per-evaluation sums, kept in a fixed order. */
 typedef struct {
   double energy;      /* J stored in contacts */
+  double bond_energy; /* J stored in bonds */
   double dissipation; /* J dissipated this step */
   gint64 contacts;
   double max_ratio;    /* overlap / smaller radius */
   gint64 over;         /* contacts above the warning ratio */
+  gint64 broken;       /* bonds broken in this evaluation */
   gboolean unmodelled; /* a touching pair with no model */
   int32_t unmodelled_a, unmodelled_b;
 } ForceSums;
@@ -73,20 +75,52 @@ typedef struct {
   double *Kr;         /* per ball: sum of rotational stiffness (N m/rad) */
 } Pass;
 
+/* Where the results of a list of entries go. */
+typedef enum { ENTRY_PAIR, ENTRY_WALL, ENTRY_BOND } EntryKind;
+typedef struct {
+  EntryKind kind;
+  double *hist;      /* history columns of the entries */
+  gsize stride;      /* column length */
+  double *slots;     /* 9 doubles per entry */
+  int32_t *status;   /* per entry break status (bonds), or NULL */
+  const int32_t *bi; /* ball i of each entry */
+  const int32_t *bj; /* ball j of each entry (NULL for walls) */
+} Target;
+
+static Target
+pair_target(HdemSim *sim)
+{
+  HdemPairList *L = &sim->nb.pairs;
+  return (Target){ENTRY_PAIR, L->hist, (gsize)L->cap, sim->pair_f, NULL, L->i, L->j};
+}
+
+static Target
+wall_target(HdemSim *sim)
+{
+  HdemPairList *L = &sim->nb.walls;
+  return (Target){ENTRY_WALL, L->hist, (gsize)L->cap, sim->wall_f, NULL, L->i, NULL};
+}
+
+static Target
+bond_target(HdemSim *sim)
+{
+  HdemBonds *Bd = &sim->bonds;
+  return (Target){ENTRY_BOND, Bd->hist, (gsize)Bd->cap, Bd->slots, Bd->status, Bd->i, Bd->j};
+}
+
 static void
-stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const HdemPairList *list, gboolean wall,
-                const Pass *pass)
+stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const Target *t, const Pass *pass)
 {
   HdemContactBatch *b = &bb->b;
   m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
   for (gsize c = 0; c < b->n; c++) {
     gint64 k = bb->entry[c];
-    gint64 i = list->i[k];
+    gint64 i = t->bi[k];
     double kn = b->fx[c], ks = b->fy[c], kr = b->fz[c];
     pass->K[i] += kn;
     pass->Kr[i] += ks * bb->li[c] * bb->li[c] + kr;
-    if (!wall) {
-      gint64 j = list->j[k];
+    if (t->bj) {
+      gint64 j = t->bj[k];
       pass->K[j] += kn;
       pass->Kr[j] += ks * bb->lj[c] * bb->lj[c] + kr;
     }
@@ -96,14 +130,14 @@ stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const HdemPairList *list, 
 
 /* Calls the model on a full batch and moves the results into their slots. */
 static void
-batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *list, double *slots,
-            gboolean wall, ForceSums *sums, const Pass *pass)
+batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t, ForceSums *sums,
+            const Pass *pass)
 {
   HdemContactBatch *b = &bb->b;
   gsize n = b->n;
   if (n == 0) return;
   if (pass->stiffness) {
-    stiffness_flush(m, bb, list, wall, pass);
+    stiffness_flush(m, bb, t, pass);
     return;
   }
   gboolean moments = (m->cls->flags & HDEM_MODEL_MOMENTS) != 0;
@@ -118,16 +152,21 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *li
   b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;
   b->energy = energy;
 
+  gboolean wall = t->kind == ENTRY_WALL;
+  double *estore = t->kind == ENTRY_BOND ? &sums->bond_energy : &sums->energy;
   for (gsize c = 0; c < n; c++) {
     gint64 k = bb->entry[c];
-    for (guint f = 0; f < bb->n_hist; f++)
-      list->hist[(gsize)f * list->cap + k] = bb->hist_cols[f][c];
+    for (guint f = 0; f < bb->n_hist; f++) t->hist[f * t->stride + k] = bb->hist_cols[f][c];
+    if (t->status) {
+      t->status[k] = bb->status[c];
+      if (bb->status[c]) sums->broken++;
+    }
     double F[3] = {b->fx[c], b->fy[c], b->fz[c]};
     double nrm[3] = {b->nx[c], b->ny[c], b->nz[c]};
     /* n x F: the moment of F about ball i per unit lever arm */
     double nxF[3] = {nrm[1] * F[2] - nrm[2] * F[1], nrm[2] * F[0] - nrm[0] * F[2],
                      nrm[0] * F[1] - nrm[1] * F[0]};
-    double *s = slots + 9 * k;
+    double *s = t->slots + 9 * k;
     double li = bb->li[c], lj = bb->lj[c];
     s[0] = F[0], s[1] = F[1], s[2] = F[2];
     s[3] = li * nxF[0], s[4] = li * nxF[1], s[5] = li * nxF[2];
@@ -143,7 +182,7 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, HdemPairList *li
       s[3] += mix[c], s[4] += miy[c], s[5] += miz[c];
       s[6] += mjx[c], s[7] += mjy[c], s[8] += mjz[c];
     }
-    if (sim->want_energy) sums->energy += energy[c];
+    if (sim->want_energy) *estore += energy[c];
     sums->dissipation += b->dissipation[c];
   }
   b->n = 0;
@@ -186,17 +225,20 @@ note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
   if (ratio > sim->max_overlap_warn) sums->over++;
 }
 
-/* Mass a model sees: INFINITY for a ball whose velocity is prescribed. */
+/* Mass a model sees: a clump member moves with its clump; a ball with
+ * prescribed velocity is infinitely heavy. */
 static inline double
-ball_mass(const HdemBalls *B, gint64 i)
+ball_mass(const HdemSim *sim, gint64 i)
 {
-  return (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY : B->mass[i];
+  const HdemBalls *B = &sim->balls;
+  if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) return INFINITY;
+  return B->clump[i] >= 0 ? sim->clumps.mass[B->clump[i]] : B->mass[i];
 }
 
-/* Appends one contact (neighbour-list entry k of L; L = NULL: no history) to a
+/* Appends one contact (entry k of the target; t = NULL: no history) to a
  * model's batch. */
 static inline void
-batch_push(HdemBatchBuf *bb, const HdemPairList *L, gint64 k, int32_t pair, const double n[3],
+batch_push(HdemBatchBuf *bb, const Target *t, gint64 k, int32_t pair, const double n[3],
            double overlap, const double v[3], const double w[3], double ri, double rj, double mi,
            double mj, double li, double lj)
 {
@@ -211,8 +253,34 @@ batch_push(HdemBatchBuf *bb, const HdemPairList *L, gint64 k, int32_t pair, cons
   bb->wx[c] = w[0], bb->wy[c] = w[1], bb->wz[c] = w[2];
   bb->ri[c] = ri, bb->rj[c] = rj;
   bb->mass_i[c] = mi, bb->mass_j[c] = mj;
-  for (guint f = 0; f < bb->n_hist; f++)
-    bb->hist_cols[f][c] = L ? L->hist[(gsize)f * L->cap + k] : 0.0;
+  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = t ? t->hist[f * t->stride + k] : 0.0;
+}
+
+/* Geometry of balls i and j at centre distance d along unit n (i -> j):
+ * overlap, lever arms and relative velocities at the contact point. */
+static inline void
+pair_kinematics(const HdemBalls *B, gint64 i, gint64 j, const double n[3], double d,
+                double *overlap, double *li, double *lj, double v[3], double w[3])
+{
+  double ri = B->radius[i], rj = B->radius[j];
+  *overlap = ri + rj - d;
+  *li = ri - 0.5 * *overlap;
+  *lj = rj - 0.5 * *overlap;
+  const double *wi = B->w[i], *wj = B->w[j];
+  /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
+  double wsx = *li * wi[0] + *lj * wj[0], wsy = *li * wi[1] + *lj * wj[1],
+         wsz = *li * wi[2] + *lj * wj[2];
+  v[0] = B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1];
+  v[1] = B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2];
+  v[2] = B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0];
+  w[0] = wi[0] - wj[0], w[1] = wi[1] - wj[1], w[2] = wi[2] - wj[2];
+}
+
+static void
+flush_all(HdemSim *sim, guint first, guint last, const Target *t, ForceSums *sums, const Pass *pass)
+{
+  for (guint m = first; m < last; m++)
+    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], t, sums, pass);
 }
 
 /* Ball-ball entries. */
@@ -221,6 +289,7 @@ pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
 {
   HdemBalls *B = &sim->balls;
   HdemPairList *L = &sim->nb.pairs;
+  const Target t = pair_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
   for (gint64 k = 0; k < L->n; k++) {
     gint64 i = L->i[k], j = L->j[k];
@@ -230,7 +299,9 @@ pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     double ri = B->radius[i], rj = B->radius[j];
     double d2 = dx * dx + dy * dy + dz * dz;
     double rs = ri + rj;
-    if (d2 >= rs * rs) {
+    /* members of one clump do not interact */
+    gboolean same_clump = B->clump[i] >= 0 && B->clump[i] == B->clump[j];
+    if (d2 >= rs * rs || same_clump) {
       if (L->touching[k] && !pass->stiffness) {
         L->touching[k] = 0;
         for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)f * L->cap + k] = 0.0;
@@ -250,27 +321,16 @@ pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     double inv = d > 0.0 ? 1.0 / d : 0.0;
     double n[3] = {dx * inv, dy * inv, dz * inv};
     if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
-    double overlap = rs - d;
-    double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
-    const double *wi = B->w[i], *wj = B->w[j];
-    /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
-    double wsx = li * wi[0] + lj * wj[0], wsy = li * wi[1] + lj * wj[1],
-           wsz = li * wi[2] + lj * wj[2];
-    double v[3] = {B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1],
-                   B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2],
-                   B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0]};
-    double w[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
+    double overlap, li, lj, v[3], w[3];
+    pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
     HdemBatchBuf *bb = sim->batch[model];
-    batch_push(bb, L, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj, ball_mass(B, i),
-               ball_mass(B, j), li, lj);
+    batch_push(bb, &t, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj,
+               ball_mass(sim, i), ball_mass(sim, j), li, lj);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, MIN(ri, rj));
     if (bb->b.n == HDEM_BATCH)
-      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->pair_f, FALSE, sums,
-                  pass);
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
-  for (guint m = 0; m < sim->n_contact_models; m++)
-    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], L, sim->pair_f, FALSE, sums,
-                pass);
+  flush_all(sim, 0, sim->n_contact_models, &t, sums, pass);
 }
 
 /* Ball-wall entries. */
@@ -280,6 +340,7 @@ walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
   HdemBalls *B = &sim->balls;
   HdemPairList *L = &sim->nb.walls;
   HdemWalls *W = &sim->walls;
+  const Target t = wall_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
   const int32_t *prim_body = (const int32_t *)W->prim_body->data;
   for (gint64 k = 0; k < L->n; k++) {
@@ -317,15 +378,41 @@ walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
                    B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0])};
     double w[3] = {wi[0] - body->w[0], wi[1] - body->w[1], wi[2] - body->w[2]};
     HdemBatchBuf *bb = sim->batch[model];
-    batch_push(bb, L, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0, ball_mass(B, i),
-               INFINITY, li, 0.0);
+    batch_push(bb, &t, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0,
+               ball_mass(sim, i), INFINITY, li, 0.0);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, ri);
     if (bb->b.n == HDEM_BATCH)
-      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, L, sim->wall_f, TRUE, sums, pass);
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
-  for (guint m = 0; m < sim->n_contact_models; m++)
-    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], L, sim->wall_f, TRUE, sums,
-                pass);
+  flush_all(sim, 0, sim->n_contact_models, &t, sums, pass);
+}
+
+/* Bonds: every intact bond, touching or not. */
+static void
+bonds_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+{
+  HdemBalls *B = &sim->balls;
+  HdemBonds *Bd = &sim->bonds;
+  const Target t = bond_target(sim);
+  for (gint64 k = 0; k < Bd->n; k++) {
+    gint64 i = Bd->i[k], j = Bd->j[k];
+    double dx = B->x[j][0] - B->x[i][0];
+    double dy = B->x[j][1] - B->x[i][1];
+    double dz = B->x[j][2] - B->x[i][2];
+    double d = sqrt(dx * dx + dy * dy + dz * dz);
+    double inv = d > 0.0 ? 1.0 / d : 0.0;
+    double n[3] = {dx * inv, dy * inv, dz * inv};
+    if (d == 0.0) n[2] = 1.0;
+    double overlap, li, lj, v[3], w[3];
+    pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
+    gint16 model = Bd->type[k];
+    HdemBatchBuf *bb = sim->batch[model];
+    batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], ball_mass(sim, i),
+               ball_mass(sim, j), li, lj);
+    if (bb->b.n == HDEM_BATCH)
+      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
+  }
+  flush_all(sim, sim->n_contact_models, sim->models->len, &t, sums, pass);
 }
 
 /* Loads on the wall bodies: serial, in entry order. */
@@ -364,13 +451,16 @@ wall_loads(HdemSim *sim)
   }
 }
 
-/* Sums every ball's slots in list order, adds gravity. */
+/* Sums every ball's slots in list order, adds gravity; then sums clump
+ * members into their clumps. */
 static void
 gather(HdemSim *sim)
 {
   HdemBalls *B = &sim->balls;
   const HdemPairList *P = &sim->nb.pairs, *L = &sim->nb.walls;
-  const double *pf = sim->pair_f, *wf = sim->wall_f;
+  HdemBonds *Bd = &sim->bonds;
+  hdem_bonds_index(Bd, B->n);
+  const double *pf = sim->pair_f, *wf = sim->wall_f, *bf = Bd->slots;
   for (gint64 i = 0; i < B->n; i++) {
     double m = B->mass[i];
     double f0 = m * sim->gravity[0], f1 = m * sim->gravity[1], f2 = m * sim->gravity[2];
@@ -394,8 +484,39 @@ gather(HdemSim *sim)
       f0 += s[0], f1 += s[1], f2 += s[2];
       t0 += s[3], t1 += s[4], t2 += s[5];
     }
+    for (gint64 r = Bd->start[i]; r < Bd->start[i + 1]; r++) {
+      gint64 ref = Bd->ref[r];
+      const double *s = bf + 9 * (ref >> 1);
+      if (ref & 1) {
+        f0 -= s[0], f1 -= s[1], f2 -= s[2];
+        t0 += s[6], t1 += s[7], t2 += s[8];
+      } else {
+        f0 += s[0], f1 += s[1], f2 += s[2];
+        t0 += s[3], t1 += s[4], t2 += s[5];
+      }
+    }
     B->f[i][0] = f0, B->f[i][1] = f1, B->f[i][2] = f2;
     B->t[i][0] = t0, B->t[i][1] = t1, B->t[i][2] = t2;
+  }
+  HdemClumps *C = &sim->clumps;
+  for (gint64 c = 0; c < C->n; c++) {
+    if (C->released[c]) continue;
+    double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
+    for (gint64 m = C->start[c]; m < C->start[c + 1]; m++) {
+      gint64 i = hdem_sim_ball_index(sim, g_array_index(C->member, int64_t, m));
+      if (i < 0) continue;
+      /* the member's gravity is replaced by the clump's, M g at the centre of mass */
+      double mi = B->mass[i];
+      double f[3] = {B->f[i][0] - mi * sim->gravity[0], B->f[i][1] - mi * sim->gravity[1],
+                     B->f[i][2] - mi * sim->gravity[2]};
+      double r[3] = {B->x[i][0] - C->x[c][0], B->x[i][1] - C->x[c][1], B->x[i][2] - C->x[c][2]};
+      F[0] += f[0], F[1] += f[1], F[2] += f[2];
+      T[0] += B->t[i][0] + r[1] * f[2] - r[2] * f[1];
+      T[1] += B->t[i][1] + r[2] * f[0] - r[0] * f[2];
+      T[2] += B->t[i][2] + r[0] * f[1] - r[1] * f[0];
+    }
+    for (int k = 0; k < 3; k++) C->f[c][k] = F[k] + C->mass[c] * sim->gravity[k];
+    memcpy(C->t[c], T, sizeof T);
   }
 }
 
@@ -412,6 +533,11 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   const Pass pass = {FALSE, NULL, NULL};
   pairs_phase(sim, &sums, &pass);
   walls_phase(sim, &sums, &pass);
+  bonds_phase(sim, &sums, &pass);
+  if (sums.broken) {
+    /* a bond that breaks in this step has already stopped acting */
+    hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
+  }
   gather(sim);
   wall_loads(sim);
 
@@ -423,7 +549,10 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   }
   sim->overlap_warnings += sums.over;
   sim->e_contact_dissipation += sums.dissipation;
-  if (sim->want_energy) sim->e_strain = sums.energy;
+  if (sim->want_energy) {
+    sim->e_strain = sums.energy;
+    sim->e_bond = sums.bond_energy;
+  }
   if (sums.unmodelled && !sim->warned_unmodelled) {
     sim->warned_unmodelled = TRUE;
     const HdemMaterials *M = &sim->materials;
@@ -483,6 +612,7 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   ForceSums sums = {0};
   pairs_phase(sim, &sums, &pass);
   walls_phase(sim, &sums, &pass);
+  bonds_phase(sim, &sums, &pass);
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {
     if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) continue;

@@ -1,6 +1,11 @@
-/* generate.c — random non-overlapping placement of balls in a region, and
- * the count for a target porosity (PFC's radius expansion). */
+/* generate.c — random non-overlapping placement of balls in a region (with
+ * the count for a target porosity, PFC's radius expansion), and of copies
+ * of particle templates as balls, clumps or bonded clusters. */
 #include "sim.h"
+
+#include "cluster.h"
+#include "geometry.h"
+#include "templates.h"
 
 #include <math.h>
 #include <string.h>
@@ -234,5 +239,191 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
   g_free(grid.head);
   g_array_free(grid.next, TRUE);
   g_array_free(grid.pos, TRUE);
+  return ok;
+}
+
+/* ---------------- template copies ---------------- */
+
+static gboolean
+region_contains(const HdemRegion *R, const double x[3], double r)
+{
+  if (R->type == HDEM_REGION_BOX) {
+    for (int k = 0; k < 3; k++)
+      if (x[k] - r < R->lo[k] || x[k] + r > R->hi[k]) return FALSE;
+    return TRUE;
+  }
+  double d[3] = {x[0] - R->base[0], x[1] - R->base[1], x[2] - R->base[2]};
+  double z = d[0] * R->axis[0] + d[1] * R->axis[1] + d[2] * R->axis[2];
+  double rho2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - z * z;
+  return z - r >= 0 && z + r <= R->height && sqrt(MAX(rho2, 0.0)) + r <= R->radius;
+}
+
+/* A rotation uniformly distributed over SO(3) (Shoemake). */
+static void
+random_quaternion(HdemRng *rng, double q[4])
+{
+  double u1 = hdem_rng_uniform(rng), u2 = hdem_rng_uniform(rng), u3 = hdem_rng_uniform(rng);
+  double a = sqrt(1 - u1), b = sqrt(u1);
+  q[0] = a * sin(2 * G_PI * u2);
+  q[1] = a * cos(2 * G_PI * u2);
+  q[2] = b * sin(2 * G_PI * u3);
+  q[3] = b * cos(2 * G_PI * u3);
+}
+
+static gboolean
+build_shape(const HdemPlace *p, HdemShape *s, GError **error)
+{
+  switch (p->type) {
+    case HDEM_TEMPLATE_FIBRE:
+      return hdem_shape_fibre(s, p->size[0], p->size[1], error);
+    case HDEM_TEMPLATE_CORE_BLOCK:
+      return hdem_shape_core_block(s, p->size[0], p->size[1], p->size[2], error);
+    case HDEM_TEMPLATE_STEM:
+      return hdem_shape_stem(s, p->size[0], p->size[1], p->size[2], error);
+    case HDEM_TEMPLATE_SPHERES: {
+      if (!p->spheres || p->n_spheres == 0) break;
+      double(*x)[3] = g_malloc_n(p->n_spheres, sizeof(double[3]));
+      double *r = g_new(double, p->n_spheres);
+      for (gsize k = 0; k < p->n_spheres; k++) {
+        memcpy(x[k], p->spheres[k], sizeof x[k]);
+        r[k] = p->spheres[k][3];
+      }
+      gboolean ok = hdem_shape_spheres(s, p->n_spheres, (const double(*)[3])x, r, error);
+      g_free(x);
+      g_free(r);
+      return ok;
+    }
+  }
+  g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+              "place: unknown template type %d or no spheres", p->type);
+  return FALSE;
+}
+
+gboolean
+hdem_place(HdemSim *sim, HdemPlace *p, GError **error)
+{
+  HdemShape shape = {0};
+  if (!build_shape(p, &shape, error)) return FALSE;
+  double rho;
+  if (!hdem_materials_get(&sim->materials, p->material, "density", &rho)) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "material '%s' has no density, which particles need",
+                p->material >= 0 && (gsize)p->material < sim->materials.n
+                    ? sim->materials.names[p->material]
+                    : "?");
+    hdem_shape_clear(&shape);
+    return FALSE;
+  }
+  HdemMassRule rule = p->as == HDEM_AS_CLUMP && p->mass_rule == 0 ? HDEM_MASS_UNION : HDEM_MASS_SUM;
+  HdemMassProps mp;
+  hdem_mass_props(&shape, rho, rule, &mp);
+  gint64 count = p->count > 0 ? p->count : (gint64)ceil(p->mass / mp.mass - 1e-9);
+  if (count <= 0 || count > 10000000) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "place: %" G_GINT64_FORMAT " copies (give count >= 1 or a positive mass)", count);
+    hdem_shape_clear(&shape);
+    return FALSE;
+  }
+  if (p->random && p->region.type == HDEM_REGION_CYLINDER) {
+    double *a = p->region.axis, n = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    for (int k = 0; k < 3; k++) a[k] /= n;
+  }
+  /* existing balls and the new ones, for the overlap test */
+  Grid grid = {0};
+  double lo[3], hi[3], rmax = 0;
+  if (p->random)
+    region_bounds(&p->region, lo, hi);
+  else
+    for (int k = 0; k < 3; k++) {
+      lo[k] = p->position[k] - hdem_shape_radius(&shape);
+      hi[k] = p->position[k] + hdem_shape_radius(&shape);
+    }
+  for (gsize k = 0; k < shape.n; k++) rmax = MAX(rmax, shape.r[k]);
+  for (gint64 i = 0; i < sim->balls.n; i++) rmax = MAX(rmax, sim->balls.radius[i]);
+  grid.h = 2 * rmax;
+  gint64 cells;
+  for (;;) {
+    cells = 1;
+    for (int k = 0; k < 3; k++) {
+      grid.lo[k] = lo[k] - grid.h;
+      grid.dims[k] = (gint64)ceil((hi[k] - lo[k]) / grid.h) + 3;
+      cells *= grid.dims[k];
+    }
+    if (cells <= 4 * (count * (gint64)shape.n + sim->balls.n) + 4096) break;
+    grid.h *= 1.5;
+  }
+  grid.head = g_new(gint64, cells);
+  for (gint64 c = 0; c < cells; c++) grid.head[c] = -1;
+  grid.next = g_array_new(FALSE, FALSE, sizeof(gint64));
+  grid.pos = g_array_new(FALSE, FALSE, sizeof(Sphere));
+  for (gint64 i = 0; i < sim->balls.n; i++) grid_add(&grid, sim->balls.x[i], sim->balls.radius[i]);
+
+  p->first_ball = sim->balls.n;
+  p->first_clump = sim->clumps.n;
+  p->placed = 0;
+  p->n_balls = 0;
+  p->placed_mass = 0;
+  p->balls_per_copy = (int64_t)shape.n;
+  gint64 attempts = p->max_attempts > 0 ? p->max_attempts : 5000;
+  double(*x)[3] = g_malloc_n(shape.n, sizeof(double[3]));
+  gint64 *members = g_new(gint64, shape.n);
+  gboolean ok = TRUE;
+  for (gint64 copy = 0; copy < count && ok; copy++) {
+    gboolean found = FALSE;
+    for (gint64 a = 0; a < (p->random ? attempts : 1) && !found; a++) {
+      double q[4], c[3];
+      if (p->random) {
+        random_quaternion(&sim->rng, q);
+        if (!sample(sim, &p->region, 0.0, c)) break;
+      } else {
+        memcpy(q, p->orientation, sizeof q);
+        memcpy(c, p->position, sizeof c);
+      }
+      found = TRUE;
+      for (gsize k = 0; k < shape.n && found; k++) {
+        hdem_quat_rotate(q, shape.x[k], x[k]);
+        for (int d = 0; d < 3; d++) x[k][d] += c[d];
+        found = (!p->random || region_contains(&p->region, x[k], shape.r[k])) &&
+                grid_free_at(&grid, x[k], shape.r[k]);
+      }
+    }
+    if (!found) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "place: placed %" G_GINT64_FORMAT " of %" G_GINT64_FORMAT
+                  " copies without overlap%s: enlarge the region or place fewer",
+                  p->placed, count, p->random ? "" : " (the given position overlaps a ball)");
+      ok = FALSE;
+      break;
+    }
+    gint64 cluster = p->as == HDEM_AS_BALLS ? -1 : sim->next_cluster++;
+    for (gsize k = 0; k < shape.n && ok; k++) {
+      HdemBallInit init = {sizeof init};
+      memcpy(init.position, x[k], sizeof init.position);
+      memcpy(init.velocity, p->velocity, sizeof init.velocity);
+      init.radius = shape.r[k];
+      init.material = p->material;
+      init.cluster = cluster;
+      members[k] = hdem_sim_add_ball(sim, &init, error);
+      ok = members[k] >= 0;
+      if (ok) grid_add(&grid, x[k], shape.r[k]);
+    }
+    static const double still[3] = {0, 0, 0};
+    if (ok && p->as == HDEM_AS_CLUMP)
+      ok = hdem_sim_clump_make(sim, members, (gint64)shape.n, rule, cluster, p->velocity, still,
+                               error) >= 0;
+    if (ok && p->as == HDEM_AS_CLUSTER && p->bond_type >= 0)
+      hdem_sim_bond_touching(sim, (gint16)p->bond_type, members, (gint64)shape.n, p->bond_gap);
+    if (ok) {
+      p->placed++;
+      p->n_balls += (int64_t)shape.n;
+      p->placed_mass += mp.mass;
+    }
+  }
+  g_free(x);
+  g_free(members);
+  g_free(grid.head);
+  g_array_free(grid.next, TRUE);
+  g_array_free(grid.pos, TRUE);
+  hdem_shape_clear(&shape);
   return ok;
 }

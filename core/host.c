@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cluster.h"
+#include "sweep.h"
 #include "units.h"
 #include "wallspec.h"
 
@@ -441,14 +443,108 @@ random_uniform(HdemSim *sim)
   return hdem_rng_uniform(&sim->rng);
 }
 
-/* ---------------- the table ---------------- */
+/* ---------------- bonds, templates, clumps ---------------- */
 
-extern size_t hdem_sweep_size(const HdemSweep *sweep);
-extern int hdem_sweep_param(const HdemSweep *sweep, size_t member, const char *path, double *value);
-extern int hdem_sweep_result(const HdemSweep *sweep, size_t member, const char *name,
-                             double *value);
-extern void hdem_sweep_analysis(const HdemSweep *sweep, const char *name, const char *unit,
-                                double value);
+static gboolean
+valid_bond_type(HdemSim *sim, int32_t type)
+{
+  if (type >= (int32_t)sim->n_contact_models && (guint)type < sim->models->len) return TRUE;
+  host_error(sim, "bond type %d is not one of the `bonds:` types (use host->bond_type)", type);
+  return FALSE;
+}
+
+static int32_t
+bond_type(HdemSim *sim, const char *name)
+{
+  return hdem_sim_bond_type(sim, name);
+}
+
+static int
+bond_add(HdemSim *sim, int32_t type, int64_t i, int64_t j)
+{
+  if (!valid_bond_type(sim, type)) return HDEM_ERROR;
+  if (i < 0 || j < 0 || i >= sim->balls.n || j >= sim->balls.n || i == j)
+    return host_error(sim,
+                      "bond_add: balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT
+                      " are not two different balls",
+                      (gint64)i, (gint64)j);
+  hdem_bonds_index(&sim->bonds, sim->balls.n);
+  if (hdem_bonds_has(&sim->bonds, i, j))
+    return host_error(
+        sim, "bond_add: balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT " are bonded already",
+        (gint64)i, (gint64)j);
+  hdem_bonds_add(&sim->bonds, i, j, (gint16)type);
+  sim->dt_stale = TRUE; /* bond stiffness enters the time step */
+  return HDEM_OK;
+}
+
+static int64_t
+bond_touching(HdemSim *sim, int32_t type, int64_t first, int64_t count, double gap)
+{
+  if (!valid_bond_type(sim, type)) return -1;
+  if (first < 0 || count < 0 || first + count > sim->balls.n || !(gap >= 0)) {
+    host_error(sim,
+               "bond_touching: balls %" G_GINT64_FORMAT "..%" G_GINT64_FORMAT
+               " or gap %g m out of range",
+               (gint64)first, (gint64)(first + count - 1), gap);
+    return -1;
+  }
+  gint64 *balls = g_new(gint64, MAX(count, 1));
+  for (gint64 k = 0; k < count; k++) balls[k] = first + k;
+  gint64 n = hdem_sim_bond_touching(sim, (gint16)type, balls, count, gap);
+  g_free(balls);
+  return n;
+}
+
+static int64_t
+bond_count(HdemSim *sim)
+{
+  return sim->bonds.n;
+}
+
+static int64_t
+bonds_broken(HdemSim *sim)
+{
+  return sim->bonds.breaks->len;
+}
+
+static int64_t
+fragment_count(HdemSim *sim)
+{
+  gint64 *frag = g_new(gint64, MAX(sim->balls.n, 1));
+  gint64 n = hdem_bonds_fragments(&sim->bonds, sim->balls.n, sim->balls.cluster, frag);
+  g_free(frag);
+  return n;
+}
+
+static int
+place(HdemSim *sim, HdemPlace *spec)
+{
+  GError *e = NULL;
+  if (hdem_place(sim, spec, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+static int64_t
+clump_count(HdemSim *sim)
+{
+  gint64 n = 0;
+  for (gint64 c = 0; c < sim->clumps.n; c++) n += !sim->clumps.released[c];
+  return n;
+}
+
+static int
+clump_release(HdemSim *sim, int64_t clump, int32_t type, double gap)
+{
+  if (type >= 0 && !valid_bond_type(sim, type)) return HDEM_ERROR;
+  GError *e = NULL;
+  if (hdem_sim_clump_release(sim, clump, (gint16)type, gap, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+/* ---------------- the table ---------------- */
 
 static const HdemHost host_table = {
     .struct_size = sizeof(HdemHost),
@@ -498,6 +594,15 @@ static const HdemHost host_table = {
     .result = result,
     .energy = energy,
     .contact_count = contact_count,
+    .bond_type = bond_type,
+    .bond_add = bond_add,
+    .bond_touching = bond_touching,
+    .bond_count = bond_count,
+    .bonds_broken = bonds_broken,
+    .fragment_count = fragment_count,
+    .place = place,
+    .clump_count = clump_count,
+    .clump_release = clump_release,
     .random_uniform = random_uniform,
     .sweep_size = hdem_sweep_size,
     .sweep_param = hdem_sweep_param,

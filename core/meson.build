@@ -1,5 +1,8 @@
 core_sources = files(
   'balls.c',
+  'bonds.c',
+  'clumps.c',
+  'cluster.c',
   'config.c',
   'describe.c',
   'experiment.c',
@@ -19,6 +22,7 @@ core_sources = files(
   'sim.c',
   'summary.c',
   'sweep.c',
+  'templates.c',
   'units.c',
   'walls.c',
   'wallspec.c',

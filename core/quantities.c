@@ -35,7 +35,7 @@ hdem_quantity_find(const HdemSim *sim, const char *name)
   return NULL;
 }
 
-/* scalar engine quantities, selected by the address of a field or a tag */
+/* scalar engine quantities, selected by a tag */
 typedef enum {
   Q_TIME,
   Q_TIMESTEP,
@@ -50,7 +50,11 @@ typedef enum {
   Q_BALANCE,
   Q_CONTACTS,
   Q_MAX_OVERLAP,
-  Q_BALLS
+  Q_BALLS,
+  Q_BONDS,
+  Q_BROKEN,
+  Q_FRAGMENTS,
+  Q_CLUMPS
 } ScalarTag;
 
 static int
@@ -103,6 +107,18 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
       break;
     case Q_BALLS:
       *out = (double)sim->balls.n;
+      break;
+    case Q_BONDS:
+      *out = (double)sim->bonds.n;
+      break;
+    case Q_BROKEN:
+      *out = (double)sim->bonds.breaks->len;
+      break;
+    case Q_FRAGMENTS:
+      *out = (double)sim->host->fragment_count(sim);
+      break;
+    case Q_CLUMPS:
+      *out = (double)sim->host->clump_count(sim);
       break;
   }
   return HDEM_OK;
@@ -188,6 +204,10 @@ hdem_quantities_register_builtin(HdemSim *sim)
       {"contacts.count", "1", Q_CONTACTS},
       {"contacts.max_overlap_ratio", "1", Q_MAX_OVERLAP},
       {"balls.count", "1", Q_BALLS},
+      {"bonds.count", "1", Q_BONDS},
+      {"bonds.broken", "1", Q_BROKEN},
+      {"fragments.count", "1", Q_FRAGMENTS},
+      {"clumps.count", "1", Q_CLUMPS},
   };
   for (gsize k = 0; k < G_N_ELEMENTS(scalars); k++)
     hdem_quantity_add(sim, scalars[k].name, scalars[k].unit, 1, 0, scalar_fn,

@@ -530,3 +530,22 @@ hdem_results_flush(HdemResults *res, GError **error)
   }
   return TRUE;
 }
+
+gboolean
+hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gsize n_cols,
+                   const char *const *names, const double *const *columns, GError **error)
+{
+  g_return_val_if_fail(res != NULL && path != NULL && path[0] == '/', FALSE);
+  if (H5Lexists(res->file, path, H5P_DEFAULT) > 0) H5Ldelete(res->file, path, H5P_DEFAULT);
+  hid_t group = H5Gcreate2(res->file, path, res->lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) {
+    set_hdf5_error(error, res->path, "cannot create group %s", path);
+    return FALSE;
+  }
+  gboolean ok = TRUE;
+  for (gsize c = 0; ok && c < n_cols; c++)
+    ok = write_dataset(res, group, path, names[c], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, FALSE, n_rows,
+                       columns[c], error);
+  H5Gclose(group);
+  return ok;
+}

@@ -91,6 +91,11 @@ gboolean hdem_results_walls(HdemResults *res, const char *name, const HdemWallDa
 gboolean hdem_results_summary(HdemResults *res, const char *name, double value, const char *unit,
                               GError **error);
 
+/* A table of float64 columns as the datasets of group `path` (absolute,
+ * intermediate groups created; an existing group is replaced). */
+gboolean hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gsize n_cols,
+                            const char *const *names, const double *const *columns, GError **error);
+
 gboolean hdem_results_flush(HdemResults *res, GError **error);
 
 G_END_DECLS

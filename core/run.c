@@ -268,6 +268,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     gboolean flushed =
         hdem_histories_flush(sim, res, &fe) &&
         (!run_ok || snapshot_at == sim->step || hdem_snapshot_write(sim, res, snapshots++, &fe));
+    flushed = flushed && hdem_breakage_write(sim, res, &fe);
     for (guint k = 0; flushed && k < sim->results->len; k++) {
       const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
       flushed = hdem_results_summary(res, r->name, r->value, r->unit, &fe);

@@ -214,7 +214,74 @@ hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error)
                         B->radius,
                         B->material,
                         B->cluster};
-  return hdem_results_snapshot(res, index, sim->time, &d, error);
+  if (!hdem_results_snapshot(res, index, sim->time, &d, error)) return FALSE;
+  if (sim->bonds.installed == 0) return TRUE;
+  /* every bond installed so far: intact (0) or broken in mode k */
+  const HdemBonds *Bd = &sim->bonds;
+  gsize n = (gsize)Bd->n + Bd->breaks->len;
+  int64_t *bi = g_new(int64_t, MAX(n, 1)), *bj = g_new(int64_t, MAX(n, 1));
+  int32_t *state = g_new(int32_t, MAX(n, 1));
+  for (gint64 k = 0; k < Bd->n; k++) {
+    bi[k] = B->id[Bd->i[k]];
+    bj[k] = B->id[Bd->j[k]];
+    state[k] = 0;
+  }
+  for (guint k = 0; k < Bd->breaks->len; k++) {
+    const HdemBondBreak *br = &g_array_index(Bd->breaks, HdemBondBreak, k);
+    bi[Bd->n + k] = br->id_i;
+    bj[Bd->n + k] = br->id_j;
+    state[Bd->n + k] = br->mode;
+  }
+  HdemBondData bd = {n, bi, bj, state};
+  gboolean ok = hdem_results_bonds(res, index, sim->time, &bd, error);
+  g_free(bi), g_free(bj), g_free(state);
+  return ok;
+}
+
+gboolean
+hdem_breakage_write(HdemSim *sim, HdemResults *res, GError **error)
+{
+  const HdemBonds *Bd = &sim->bonds;
+  gboolean ok = TRUE;
+  if (Bd->breaks->len > 0) {
+    /* /bonds/breaks: time, ball ids, type, mode and the bond's history at failure */
+    guint n = Bd->breaks->len, nh = Bd->n_hist;
+    gsize n_cols = 5 + nh;
+    double **cols = g_new(double *, n_cols);
+    const char **names = g_new(const char *, n_cols);
+    for (gsize c = 0; c < n_cols; c++) cols[c] = g_new(double, n);
+    names[0] = "time", names[1] = "i", names[2] = "j", names[3] = "type", names[4] = "mode";
+    const HdemModel *first = NULL;
+    for (guint m = sim->n_contact_models; m < sim->models->len && !first; m++)
+      first = g_ptr_array_index(sim->models, m);
+    for (guint f = 0; f < nh; f++)
+      names[5 + f] = first && f < first->cls->n_history ? first->cls->history[f].name : "h";
+    for (guint k = 0; k < n; k++) {
+      const HdemBondBreak *br = &g_array_index(Bd->breaks, HdemBondBreak, k);
+      cols[0][k] = br->time, cols[1][k] = (double)br->id_i, cols[2][k] = (double)br->id_j;
+      cols[3][k] = br->type, cols[4][k] = br->mode;
+      for (guint f = 0; f < nh; f++)
+        cols[5 + f][k] = g_array_index(Bd->break_hist, double, (gsize)k *nh + f);
+    }
+    ok = hdem_results_table(res, "/bonds/breaks", n, n_cols, names, (const double *const *)cols,
+                            error);
+    for (gsize c = 0; c < n_cols; c++) g_free(cols[c]);
+    g_free(cols);
+    g_free(names);
+  }
+  if (ok && sim->bonds.installed > 0) {
+    /* /fragments: balls per piece (connected over intact bonds) at the end */
+    gint64 nb = sim->balls.n, *frag = g_new(gint64, MAX(nb, 1));
+    gint64 nf = hdem_bonds_fragments(&sim->bonds, nb, sim->balls.cluster, frag);
+    double *size = g_new0(double, MAX(nf, 1)), *mass = g_new0(double, MAX(nf, 1));
+    for (gint64 i = 0; i < nb; i++)
+      if (frag[i] >= 0) size[frag[i]] += 1, mass[frag[i]] += sim->balls.mass[i];
+    const char *names[] = {"balls", "mass"};
+    const double *cols[] = {size, mass};
+    ok = hdem_results_table(res, "/fragments", (gsize)nf, 2, names, cols, error);
+    g_free(frag), g_free(size), g_free(mass);
+  }
+  return ok;
 }
 
 gboolean

@@ -22,6 +22,10 @@ gboolean hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error);
 /* Writes /snapshots/<index> (and /bonds/<index>) of the current state. */
 gboolean hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error);
 
+/* Writes /bonds/breaks (every break: time, ids, mode, history at failure)
+ * and /fragments (balls and mass of each piece at the end). */
+gboolean hdem_breakage_write(HdemSim *sim, HdemResults *res, GError **error);
+
 /* Writes /walls/<name> for every wall body at its current pose. */
 gboolean hdem_walls_write(HdemSim *sim, HdemResults *res, GError **error);
 

@@ -2,6 +2,8 @@
  * and the velocity-Verlet loop with PFC local damping (DESIGN 4). */
 #include "sim.h"
 
+#include "geometry.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <string.h>
@@ -13,6 +15,7 @@ model_free(gpointer data)
   if (m->self && m->cls->destroy) m->cls->destroy(m->self);
   g_free(m->params);
   g_free(m->label);
+  g_free(m->name);
   if (m->pairs) g_array_free(m->pairs, TRUE);
   g_free(m);
 }
@@ -63,6 +66,8 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   hdem_materials_init(&sim->materials);
   hdem_balls_init(&sim->balls);
   hdem_walls_init(&sim->walls);
+  hdem_bonds_init(&sim->bonds, 0);
+  hdem_clumps_init(&sim->clumps);
   sim->models = g_ptr_array_new_with_free_func(model_free);
   sim->quantities = g_ptr_array_new_with_free_func(quantity_free);
   sim->histories = g_ptr_array_new_with_free_func(history_free);
@@ -87,6 +92,8 @@ hdem_sim_free(HdemSim *sim)
   g_array_free(sim->results, TRUE);
   g_ptr_array_free(sim->warnings, TRUE);
   hdem_neighbor_clear(&sim->nb);
+  hdem_bonds_clear(&sim->bonds);
+  hdem_clumps_clear(&sim->clumps);
   hdem_walls_clear(&sim->walls);
   hdem_balls_clear(&sim->balls);
   hdem_materials_clear(&sim->materials);
@@ -275,9 +282,40 @@ hdem_sim_update_timestep(HdemSim *sim, GError **error)
 
 /* ---------------- integration ---------------- */
 
+/* PFC local damping of one component: -alpha |F| sign(v). */
+static inline double
+local_damping(double alpha, double F, double v)
+{
+  return -alpha * fabs(F) * (double)((v > 0) - (v < 0));
+}
+
+/* Member velocities and spins follow their clump's rigid motion. */
+static void
+clump_members_follow(HdemSim *sim, gint64 c, gboolean positions)
+{
+  HdemBalls *B = &sim->balls;
+  HdemClumps *C = &sim->clumps;
+  const double *X = C->x[c], *V = C->v[c], *W = C->w[c];
+  for (gint64 m = C->start[c]; m < C->start[c + 1]; m++) {
+    gint64 i = hdem_sim_ball_index(sim, g_array_index(C->member, int64_t, m));
+    if (i < 0) continue;
+    if (positions) {
+      double r[3];
+      hdem_quat_rotate(C->q[c], B->rel[i], r);
+      for (int k = 0; k < 3; k++) B->x[i][k] = X[k] + r[k];
+    }
+    double r[3] = {B->x[i][0] - X[0], B->x[i][1] - X[1], B->x[i][2] - X[2]};
+    B->v[i][0] = V[0] + W[1] * r[2] - W[2] * r[1];
+    B->v[i][1] = V[1] + W[2] * r[0] - W[0] * r[2];
+    B->v[i][2] = V[2] + W[0] * r[1] - W[1] * r[0];
+    memcpy(B->w[i], W, sizeof B->w[i]);
+  }
+}
+
 /* Damped half kick: v += h (F + Fd) / m with Fd = -alpha |F| sign(v) per
- * component (PFC local damping), likewise for spin. Branch-free so the loop
- * vectorises. Returns FALSE when a velocity is not finite. */
+ * component (PFC local damping), likewise for spin; clumps kick their
+ * momentum and angular momentum. Branch-free so the ball loop vectorises.
+ * Returns FALSE when a velocity is not finite. */
 static gboolean
 kick(HdemSim *sim, double h)
 {
@@ -285,21 +323,40 @@ kick(HdemSim *sim, double h)
   double alpha = sim->damping, work = 0.0, poison = 0.0;
   for (gint64 i = 0; i < B->n; i++) {
     uint32_t fl = B->flags[i];
-    double lin = (fl & HDEM_BALL_FIX_VELOCITY) ? 0.0 : h / B->mass[i];
-    double rot = (fl & HDEM_BALL_FIX_SPIN) ? 0.0 : h / B->inertia[i];
+    gboolean member = B->clump[i] >= 0;
+    double lin = (fl & HDEM_BALL_FIX_VELOCITY) || member ? 0.0 : h / B->mass[i];
+    double rot = (fl & HDEM_BALL_FIX_SPIN) || member ? 0.0 : h / B->inertia[i];
     for (int k = 0; k < 3; k++) {
       double F = B->f[i][k], v = B->v[i][k];
-      double Fd = -alpha * fabs(F) * (double)((v > 0) - (v < 0));
+      double Fd = local_damping(alpha, F, v);
       double vn = v + (F + Fd) * lin;
       work += Fd * 0.5 * (v + vn) * h * (lin != 0.0);
       B->v[i][k] = vn;
       double T = B->t[i][k], w = B->w[i][k];
-      double Td = -alpha * fabs(T) * (double)((w > 0) - (w < 0));
+      double Td = local_damping(alpha, T, w);
       double wn = w + (T + Td) * rot;
       work += Td * 0.5 * (w + wn) * h * (rot != 0.0);
       B->w[i][k] = wn;
       poison += (vn - vn) + (wn - wn); /* NaN once anything is not finite */
     }
+  }
+  HdemClumps *C = &sim->clumps;
+  for (gint64 c = 0; c < C->n; c++) {
+    if (C->released[c]) continue;
+    for (int k = 0; k < 3; k++) {
+      double F = C->f[c][k], v = C->v[c][k];
+      double Fd = local_damping(alpha, F, v);
+      double vn = v + (F + Fd) * h / C->mass[c];
+      work += Fd * 0.5 * (v + vn) * h;
+      C->v[c][k] = vn;
+      double T = C->t[c][k], w = C->w[c][k];
+      double Td = local_damping(alpha, T, w);
+      C->L[c][k] += (T + Td) * h;
+      work += Td * w * h; /* w at the start of the half step */
+      poison += (vn - vn) + (C->L[c][k] - C->L[c][k]);
+    }
+    hdem_clumps_update_spin(C, c);
+    clump_members_follow(sim, c, FALSE);
   }
   sim->e_damping -= work;
   return !isnan(poison);
@@ -309,8 +366,18 @@ static void
 drift(HdemSim *sim, double dt)
 {
   HdemBalls *B = &sim->balls;
-  for (gint64 i = 0; i < B->n; i++)
+  for (gint64 i = 0; i < B->n; i++) {
+    if (B->clump[i] >= 0) continue;
     for (int k = 0; k < 3; k++) B->x[i][k] += dt * B->v[i][k];
+  }
+  HdemClumps *C = &sim->clumps;
+  for (gint64 c = 0; c < C->n; c++) {
+    if (C->released[c]) continue;
+    for (int k = 0; k < 3; k++) C->x[c][k] += dt * C->v[c][k];
+    hdem_quat_integrate(C->q[c], C->w[c], dt);
+    hdem_clumps_update_spin(C, c);
+    clump_members_follow(sim, c, TRUE);
+  }
   hdem_walls_move(&sim->walls, dt);
 }
 
@@ -379,6 +446,7 @@ hdem_sim_step(HdemSim *sim, GError **error)
     gint64 old_n = sim->balls.n;
     gint64 *map = g_new(gint64, old_n);
     hdem_balls_sweep(&sim->balls, map);
+    hdem_bonds_remap(&sim->bonds, map);
     if (sim->remap) { /* compose with an earlier removal since the last rebuild */
       for (gint64 k = 0; k < sim->nb.n0; k++)
         if (sim->remap[k] >= 0) sim->remap[k] = map[sim->remap[k]];
@@ -465,8 +533,16 @@ double
 hdem_sim_kinetic_energy(const HdemSim *sim)
 {
   const HdemBalls *B = &sim->balls;
+  const HdemClumps *C = &sim->clumps;
   double e = 0.0;
+  for (gint64 c = 0; c < C->n; c++) {
+    if (C->released[c]) continue;
+    const double *v = C->v[c], *w = C->w[c], *L = C->L[c];
+    e += C->mass[c] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + w[0] * L[0] + w[1] * L[1] +
+         w[2] * L[2];
+  }
   for (gint64 i = 0; i < B->n; i++) {
+    if (B->clump[i] >= 0) continue;
     const double *v = B->v[i], *w = B->w[i];
     e += B->mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
          B->inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -478,9 +554,14 @@ double
 hdem_sim_potential_energy(const HdemSim *sim)
 {
   const HdemBalls *B = &sim->balls;
+  const HdemClumps *C = &sim->clumps;
   const double *g = sim->gravity;
   double e = 0.0;
+  for (gint64 c = 0; c < C->n; c++)
+    if (!C->released[c])
+      e -= C->mass[c] * (g[0] * C->x[c][0] + g[1] * C->x[c][1] + g[2] * C->x[c][2]);
   for (gint64 i = 0; i < B->n; i++)
-    e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
+    if (B->clump[i] < 0)
+      e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
   return e;
 }

@@ -6,6 +6,8 @@
 #include <glib.h>
 #include "hempdem-plugin.h"
 #include "balls.h"
+#include "bonds.h"
+#include "clumps.h"
 #include "config.h"
 #include "materials.h"
 #include "neighbor.h"
@@ -25,6 +27,7 @@ typedef struct {
   void *self;                      /* what create() returned */
   void *params;                    /* the filled params struct (owned) */
   char *label;                     /* "contacts[0] (linear)", for messages */
+  char *name;                      /* bond types: the name under `bonds:`; NULL for contacts */
   gint32 between[2];               /* materials this entry covers, -1 = any ("*") */
   GArray *pairs;                   /* HdemMaterialPair handed to prepare() */
   gsize n_prepared;                /* pairs already handed to prepare() */
@@ -112,6 +115,8 @@ struct HdemSim {
   HdemBalls balls;
   HdemWalls walls;
   HdemNeighbor nb;
+  HdemBonds bonds;        /* parallel bonds and the like */
+  HdemClumps clumps;      /* rigid multi-ball bodies */
   GPtrArray *models;      /* HdemModel *: contacts: entries then bonds: types */
   guint n_contact_models; /* the first n are proximity models */
   gint16 *ball_model;     /* nmat x nmat: model for a ball-ball pair, -1 = none */
@@ -154,6 +159,7 @@ struct HdemSim {
   double worst_overlap_time;    /* when it was seen (s) */
   gboolean warned_unmodelled;   /* the "no contact model for this pair" warning was given */
   gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
+  gint64 next_cluster;          /* cluster id given to the next cluster or clump */
   gboolean dt_stale;            /* the automatic time step must be re-estimated */
 
   HdemOutputSettings output;
@@ -199,8 +205,9 @@ gint64 hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error)
 void hdem_sim_set_radius(HdemSim *sim, gint64 index, double radius);
 /* Index of the ball with stable id `id`, or -1. */
 gint64 hdem_sim_ball_index(const HdemSim *sim, gint64 id);
-/* Random non-overlapping placement (generate.c). */
+/* Random non-overlapping placement of balls, and of template copies (generate.c). */
 gboolean hdem_generate(HdemSim *sim, HdemGenerate *spec, GError **error);
+gboolean hdem_place(HdemSim *sim, HdemPlace *spec, GError **error);
 /* Resolves material names against this simulation's materials. */
 HdemParamContext hdem_sim_param_context(HdemSim *sim);
 

@@ -56,7 +56,17 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_key(j, "balls");
   hdem_json_int(j, sim->balls.n);
   hdem_json_key(j, "bonds");
-  hdem_json_int(j, 0);
+  hdem_json_int(j, sim->bonds.n);
+  hdem_json_key(j, "bonds_broken");
+  hdem_json_int(j, sim->bonds.breaks->len);
+  if (sim->clumps.n > 0) {
+    hdem_json_key(j, "clumps");
+    hdem_json_int(j, sim->host->clump_count((HdemSim *)sim));
+  }
+  if (sim->bonds.installed > 0) {
+    hdem_json_key(j, "fragments");
+    hdem_json_int(j, sim->host->fragment_count((HdemSim *)sim));
+  }
   hdem_json_key(j, "contacts_final");
   hdem_json_int(j, sim->contacts);
   hdem_json_key(j, "results");

@@ -8,6 +8,7 @@ unit_tests = {
   'results' : 'test-results.c',
   'json' : 'test-json.c',
   'geometry' : 'test-geometry.c',
+  'templates' : 'test-templates.c',
 }
 foreach name, src : unit_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),
@@ -25,6 +26,9 @@ test('loader', executable('test-loader', 'test-loader.c', dependencies : core_de
 engine_tests = {
   'neighbor' : 'test-neighbor.c',
   'linear' : 'test-linear.c',
+  'hertz' : 'test-hertz.c',
+  'bonds' : 'test-bonds.c',
+  'particles' : 'test-particles.c',
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),

@@ -1,6 +1,7 @@
 /* scene.c — the generic experiment: explicit balls, walls with constant
- * motion, and random fills of a box or cylinder; runs until
- * solver.duration. Quantities come from `histories:`. */
+ * motion, random fills of a box or cylinder, and copies of particle
+ * templates (fibres, core pieces, stems) as balls, clumps or bonded
+ * clusters; runs until solver.duration. Quantities come from `histories:`. */
 #include <hempdem-plugin.h>
 #include <math.h>
 #include <string.h>
@@ -8,9 +9,11 @@
 static const HdemHost *host;
 
 typedef struct {
-  const HdemNode *balls;    /* list of explicit balls */
-  const HdemNode *walls;    /* list of walls (DESIGN 3.2 shape) */
-  const HdemNode *generate; /* list of random fills */
+  const HdemNode *balls;     /* list of explicit balls */
+  const HdemNode *walls;     /* list of walls (DESIGN 3.2 shape) */
+  const HdemNode *generate;  /* list of random fills */
+  const HdemNode *particles; /* list of template placements */
+  const HdemNode *bonds;     /* list of explicit bonds between balls */
 } SceneParams;
 
 static const HdemParam scene_params[] = {
@@ -20,6 +23,10 @@ static const HdemParam scene_params[] = {
      "list of walls: {name, type, material, ..., velocity, angular_velocity, pivot}"},
     {"generate", HDEM_PARAM_NODE, offsetof(SceneParams, generate), NULL, HDEM_OPTIONAL, 0, 0, 0,
      "list of random fills: {region, count | porosity, radius, radius_max, material, velocity}"},
+    {"particles", HDEM_PARAM_NODE, offsetof(SceneParams, particles), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of template placements: {template, sizes, as, bond, count | mass | position, ...}"},
+    {"bonds", HDEM_PARAM_NODE, offsetof(SceneParams, bonds), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of bonds between explicit balls: {type, ids: [i, j]}"},
     {NULL}};
 
 typedef struct {
@@ -98,6 +105,91 @@ static const HdemParam cylinder_table[] = {
      "height"},
     {NULL}};
 
+typedef struct {
+  int template_type; /* 0 fibre, 1 core_block, 2 stem, 3 spheres */
+  double length, diameter, width, thickness, outer_diameter, wall_thickness; /* m */
+  const HdemNode *spheres; /* spheres template: list of {position, radius} */
+  int as;                  /* 0 balls, 1 clump, 2 cluster */
+  const char *bond;        /* bond type name */
+  double bond_gap;         /* m, NAN = 5 % of the smallest member diameter */
+  int mass_rule;           /* clumps: 0 union, 1 sum */
+  int64_t count;
+  double mass; /* kg, NAN */
+  const HdemNode *region;
+  double position[3]; /* m, NAN = random in region */
+  double axis[3];     /* orientation of a single copy: axis and angle */
+  double angle;       /* rad */
+  int32_t material;
+  double velocity[3]; /* m/s */
+  double release;     /* s: clumps become bonded clusters then, NAN = never */
+  int64_t max_attempts;
+} ParticleSpec;
+
+static const char *const template_types[] = {"fibre", "core_block", "stem", "spheres", NULL};
+static const char *const as_kinds[] = {"balls", "clump", "cluster", NULL};
+static const char *const mass_rules[] = {"union", "sum", NULL};
+#define Q(f) offsetof(ParticleSpec, f)
+#define LEN(name, field, doc)                                                                      \
+  {                                                                                                \
+    name, HDEM_PARAM_DOUBLE, Q(field), "m", HDEM_OPTIONAL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,  \
+        doc                                                                                        \
+  }
+static const HdemParam particle_table[] = {
+    {"template", HDEM_PARAM_CHOICE, Q(template_type), NULL, NULL, 0, 0, 0, "particle shape",
+     template_types},
+    LEN("length", length, "fibre, core_block, stem: length"),
+    LEN("diameter", diameter, "fibre: fibre (ball) diameter"),
+    LEN("width", width, "core_block: width"),
+    LEN("thickness", thickness, "core_block: thickness (two layers of balls thickness / 2)"),
+    LEN("outer_diameter", outer_diameter, "stem: outer diameter"),
+    LEN("wall_thickness", wall_thickness, "stem: wall thickness (two layers of balls)"),
+    {"spheres", HDEM_PARAM_NODE, Q(spheres), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "spheres: list of {position, radius} in the particle's frame"},
+    {"as", HDEM_PARAM_CHOICE, Q(as), NULL, "balls", 0, 0, 0,
+     "balls: free; clump: rigid; cluster: bonded where touching", as_kinds},
+    {"bond", HDEM_PARAM_STRING, Q(bond), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "bond type (under bonds:) for clusters and released clumps"},
+    {"bond_gap", HDEM_PARAM_DOUBLE, Q(bond_gap), "m", HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+     "members closer than this are bonded (default 5 % of the smallest diameter)"},
+    {"mass_rule", HDEM_PARAM_CHOICE, Q(mass_rule), NULL, "union", 0, 0, 0,
+     "clump mass: union of the spheres, or their sum (PFC 4)", mass_rules},
+    {"count", HDEM_PARAM_INT, Q(count), NULL, HDEM_OPTIONAL, 1, 1e7, 0, "number of copies"},
+    {"mass", HDEM_PARAM_DOUBLE, Q(mass), "kg", HDEM_OPTIONAL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "total mass of copies to place (instead of count)"},
+    {"region", HDEM_PARAM_NODE, Q(region), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "random positions and orientations inside this region"},
+    {"position", HDEM_PARAM_VEC3, Q(position), "m", HDEM_OPTIONAL, 0, 0, 0,
+     "one copy with its centre of mass here (instead of a region)"},
+    {"axis", HDEM_PARAM_VEC3, Q(axis), "1", "[0, 0, 1]", 0, 0, 0,
+     "one copy: rotation axis of its orientation"},
+    {"angle", HDEM_PARAM_DOUBLE, Q(angle), "rad", "0", 0, 0, 0,
+     "one copy: rotation angle about axis (the particle's long axis is x)"},
+    {"material", HDEM_PARAM_MATERIAL, Q(material), NULL, NULL, 0, 0, 0, "material"},
+    {"velocity", HDEM_PARAM_VEC3, Q(velocity), "m/s", "[0, 0, 0]", 0, 0, 0, "initial velocity"},
+    {"release", HDEM_PARAM_DOUBLE, Q(release), "s", HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+     "clumps: time at which they become bonded clusters (PFC's clump release)"},
+    {"max_attempts", HDEM_PARAM_INT, Q(max_attempts), NULL, "5000", 1, 1e9, 0,
+     "placement attempts per copy"},
+    {NULL}};
+
+typedef struct {
+  const char *type;    /* bond type name */
+  const HdemNode *ids; /* [i, j] ball ids */
+} BondSpec;
+static const HdemParam bond_table[] = {
+    {"type", HDEM_PARAM_STRING, offsetof(BondSpec, type), NULL, NULL, 0, 0, 0, "bond type"},
+    {"ids", HDEM_PARAM_NODE, offsetof(BondSpec, ids), NULL, NULL, 0, 0, 0, "[i, j]: ball ids"},
+    {NULL}};
+
+/* Clumps waiting for their release into bonded clusters. */
+typedef struct {
+  int64_t first, count; /* clump indices */
+  double time;          /* s */
+  int32_t bond;         /* bond type */
+  double gap;           /* m */
+  int done;
+} Release;
+
 /* A porosity fill still growing to full size. */
 typedef struct {
   int64_t first_id, count; /* the fill's balls: ids first_id .. first_id + count - 1 */
@@ -109,6 +201,8 @@ typedef struct {
 typedef struct {
   Growth *growth;
   size_t n_growth;
+  Release *release;
+  size_t n_release;
 } Scene;
 
 static int
@@ -209,6 +303,189 @@ scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
   return HDEM_OK;
 }
 
+static int
+read_spheres(HdemSim *sim, const HdemNode *list, double (**out)[4], size_t *n)
+{
+  static const HdemParam sphere_table[] = {
+      {"position", HDEM_PARAM_VEC3, 0, "m", NULL, 0, 0, 0, "centre in the particle's frame"},
+      {"radius", HDEM_PARAM_DOUBLE, 3 * sizeof(double), "m", NULL, 0, HUGE_VAL,
+       HDEM_PARAM_MIN_EXCLUSIVE, "radius"},
+      {NULL}};
+  if (!list || host->node_kind(list) != HDEM_NODE_SEQ || host->node_len(list) == 0)
+    return host->node_error(sim, list,
+                            "the spheres template needs `spheres:`, a list of "
+                            "{position, radius}");
+  *n = host->node_len(list);
+  *out = host->alloc(*n * sizeof **out);
+  for (size_t k = 0; k < *n; k++)
+    if (host->node_read(sim, host->node_item(list, k), sphere_table, (*out)[k]) != HDEM_OK)
+      return HDEM_ERROR;
+  return HDEM_OK;
+}
+
+/* The sizes a template needs, in HdemPlace order, or a located error. */
+static int
+template_sizes(HdemSim *sim, const HdemNode *item, const ParticleSpec *s, HdemPlace *p)
+{
+  struct {
+    const char *name;
+    double value;
+  } need[3] = {{NULL, 0}};
+  switch (s->template_type) {
+    case 0:
+      p->type = HDEM_TEMPLATE_FIBRE;
+      need[0].name = "length", need[0].value = s->length;
+      need[1].name = "diameter", need[1].value = s->diameter;
+      break;
+    case 1:
+      p->type = HDEM_TEMPLATE_CORE_BLOCK;
+      need[0].name = "length", need[0].value = s->length;
+      need[1].name = "width", need[1].value = s->width;
+      need[2].name = "thickness", need[2].value = s->thickness;
+      break;
+    case 2:
+      p->type = HDEM_TEMPLATE_STEM;
+      need[0].name = "outer_diameter", need[0].value = s->outer_diameter;
+      need[1].name = "wall_thickness", need[1].value = s->wall_thickness;
+      need[2].name = "length", need[2].value = s->length;
+      break;
+    default:
+      p->type = HDEM_TEMPLATE_SPHERES;
+      return HDEM_OK;
+  }
+  for (int k = 0; k < 3 && need[k].name; k++) {
+    if (isnan(need[k].value))
+      return host->node_error(sim, item, "template %s needs `%s:`",
+                              template_types[s->template_type], need[k].name);
+    p->size[k] = need[k].value;
+  }
+  return HDEM_OK;
+}
+
+static int
+scene_particles(Scene *self, HdemSim *sim, const HdemNode *list)
+{
+  if (!list) return HDEM_OK;
+  if (host->node_kind(list) != HDEM_NODE_SEQ)
+    return host->node_error(sim, list, "expected a list of particle placements");
+  size_t n = host->node_len(list);
+  self->release = host->alloc(n * sizeof *self->release);
+  for (size_t k = 0; k < n; k++) {
+    const HdemNode *item = host->node_item(list, k);
+    ParticleSpec s;
+    if (host->node_read(sim, item, particle_table, &s) != HDEM_OK) return HDEM_ERROR;
+    HdemPlace p = {sizeof p};
+    double(*spheres)[4] = NULL;
+    if (template_sizes(sim, item, &s, &p) != HDEM_OK) return HDEM_ERROR;
+    if (p.type == HDEM_TEMPLATE_SPHERES) {
+      if (read_spheres(sim, s.spheres, &spheres, &p.n_spheres) != HDEM_OK) {
+        host->free(spheres);
+        return HDEM_ERROR;
+      }
+      p.spheres = (const double(*)[4])spheres;
+    }
+    p.as = s.as == 0 ? HDEM_AS_BALLS : s.as == 1 ? HDEM_AS_CLUMP : HDEM_AS_CLUSTER;
+    p.material = s.material;
+    p.bond_type = -1;
+    if (s.bond) {
+      p.bond_type = host->bond_type(sim, s.bond);
+      if (p.bond_type < 0) {
+        host->free(spheres);
+        return host->node_error(sim, host->node_get(item, "bond"),
+                                "no bond type '%s' under bonds:", s.bond);
+      }
+    }
+    if (p.as == HDEM_AS_CLUSTER && p.bond_type < 0) {
+      host->free(spheres);
+      return host->node_error(sim, item, "as: cluster needs `bond:` (a type under bonds:)");
+    }
+    p.bond_gap = s.bond_gap; /* resolved below once the member sizes are known */
+    p.mass_rule = s.mass_rule;
+    int single = !isnan(s.position[0]);
+    if (single == (s.region != NULL)) {
+      host->free(spheres);
+      return host->node_error(sim, item, "give either `position:` (one copy) or `region:`");
+    }
+    if (single) {
+      double an = sqrt(s.axis[0] * s.axis[0] + s.axis[1] * s.axis[1] + s.axis[2] * s.axis[2]);
+      if (!(an > 0)) {
+        host->free(spheres);
+        return host->node_error(sim, host->node_get(item, "axis"), "the axis must not be zero");
+      }
+      p.random = 0;
+      p.count = 1;
+      memcpy(p.position, s.position, sizeof p.position);
+      p.orientation[0] = cos(0.5 * s.angle);
+      for (int a = 0; a < 3; a++) p.orientation[a + 1] = sin(0.5 * s.angle) * s.axis[a] / an;
+    } else {
+      if ((s.count != INT64_MIN) == !isnan(s.mass)) {
+        host->free(spheres);
+        return host->node_error(sim, item, "give either `count:` or `mass:` with a region");
+      }
+      p.random = 1;
+      p.count = s.count != INT64_MIN ? s.count : 0;
+      p.mass = isnan(s.mass) ? 0 : s.mass;
+      if (read_region(sim, s.region, &p.region) != HDEM_OK) {
+        host->free(spheres);
+        return HDEM_ERROR;
+      }
+    }
+    memcpy(p.velocity, s.velocity, sizeof p.velocity);
+    p.max_attempts = s.max_attempts;
+    if (isnan(p.bond_gap)) {
+      /* 5 % of the smallest member diameter: templates touch exactly, except
+       * around a stem's outer ring, where the balls that fit leave a few % */
+      double dmin = p.type == HDEM_TEMPLATE_FIBRE        ? p.size[1]
+                    : p.type == HDEM_TEMPLATE_CORE_BLOCK ? 0.5 * p.size[2]
+                    : p.type == HDEM_TEMPLATE_STEM       ? 0.5 * p.size[1]
+                                                         : HUGE_VAL;
+      for (size_t m = 0; m < p.n_spheres; m++) dmin = fmin(dmin, 2 * spheres[m][3]);
+      p.bond_gap = 0.05 * dmin;
+    }
+    int r = host->place(sim, &p);
+    host->free(spheres);
+    if (r != HDEM_OK) return host->error_at(sim, item);
+    if (!isnan(s.release)) {
+      if (p.as != HDEM_AS_CLUMP || p.bond_type < 0)
+        return host->node_error(sim, host->node_get(item, "release"),
+                                "release needs as: clump and a bond type");
+      Release *rel = &self->release[self->n_release++];
+      rel->first = p.first_clump;
+      rel->count = p.placed;
+      rel->time = s.release;
+      rel->bond = p.bond_type;
+      rel->gap = p.bond_gap;
+    }
+  }
+  return HDEM_OK;
+}
+
+static int
+scene_bonds(HdemSim *sim, const HdemNode *list)
+{
+  if (!list) return HDEM_OK;
+  if (host->node_kind(list) != HDEM_NODE_SEQ)
+    return host->node_error(sim, list, "expected a list of {type, ids: [i, j]}");
+  for (size_t k = 0; k < host->node_len(list); k++) {
+    const HdemNode *item = host->node_item(list, k);
+    BondSpec b;
+    if (host->node_read(sim, item, bond_table, &b) != HDEM_OK) return HDEM_ERROR;
+    int32_t type = host->bond_type(sim, b.type);
+    if (type < 0)
+      return host->node_error(sim, host->node_get(item, "type"),
+                              "no bond type '%s' under bonds:", b.type);
+    double ids[2];
+    if (host->node_kind(b.ids) != HDEM_NODE_SEQ || host->node_len(b.ids) != 2 ||
+        host->node_quantity(sim, host->node_item(b.ids, 0), "1", &ids[0]) != HDEM_OK ||
+        host->node_quantity(sim, host->node_item(b.ids, 1), "1", &ids[1]) != HDEM_OK)
+      return host->node_error(sim, b.ids, "expected [i, j]: two ball ids");
+    int64_t i = host->ball_index(sim, (int64_t)ids[0]), j = host->ball_index(sim, (int64_t)ids[1]);
+    if (i < 0 || j < 0) return host->node_error(sim, b.ids, "no ball with one of these ids");
+    if (host->bond_add(sim, type, i, j) != HDEM_OK) return host->error_at(sim, item);
+  }
+  return HDEM_OK;
+}
+
 static void scene_destroy(void *data);
 
 static void *
@@ -217,19 +494,29 @@ scene_create(HdemSim *sim, const void *params)
   const SceneParams *p = params;
   Scene *self = host->alloc(sizeof *self);
   if (host->walls_from_node(sim, p->walls) != HDEM_OK || scene_balls(sim, p->balls) != HDEM_OK ||
-      scene_fills(self, sim, p->generate) != HDEM_OK) {
+      scene_fills(self, sim, p->generate) != HDEM_OK ||
+      scene_particles(self, sim, p->particles) != HDEM_OK ||
+      scene_bonds(sim, p->bonds) != HDEM_OK) {
     scene_destroy(self);
     return NULL;
   }
   return self;
 }
 
-/* Porosity fills: radii grow linearly from r / factor to r over expand_time. */
+/* Porosity fills: radii grow linearly from r / factor to r over expand_time.
+ * Clumps due for release become bonded clusters. */
 static int
 scene_pre_step(void *data, HdemSim *sim)
 {
   Scene *self = data;
   double t = host->time(sim) + host->timestep(sim);
+  for (size_t k = 0; k < self->n_release; k++) {
+    Release *r = &self->release[k];
+    if (r->done || host->time(sim) < r->time) continue;
+    for (int64_t c = r->first; c < r->first + r->count; c++)
+      if (host->clump_release(sim, c, r->bond, r->gap) != HDEM_OK) return HDEM_ERROR;
+    r->done = 1;
+  }
   for (size_t k = 0; k < self->n_growth; k++) {
     Growth *g = &self->growth[k];
     if (g->expand_time <= 0.0) continue;
@@ -250,6 +537,7 @@ scene_destroy(void *data)
   Scene *self = data;
   for (size_t k = 0; k < self->n_growth; k++) host->free(self->growth[k].radius);
   host->free(self->growth);
+  host->free(self->release);
   host->free(self);
 }
 

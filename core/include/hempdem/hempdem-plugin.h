@@ -373,6 +373,54 @@ typedef struct HdemGenerate {
   int64_t placed;       /* OUT: balls placed */
 } HdemGenerate;
 
+/* Particle templates (thesis shapes), placed as free balls, rigid clumps or
+ * bonded clusters. Sizes by type:
+ *   FIBRE       size = {length, diameter}: floor(l / D) + 1 touching balls
+ *   CORE_BLOCK  size = {length, width, thickness}: two layers of balls T / 2
+ *   STEM        size = {outer diameter, wall thickness, length}: a hollow
+ *               cylinder of two radial layers of balls t / 2
+ *   SPHERES     spheres[k] = {x, y, z, r} in the template's frame */
+typedef enum HdemTemplateType {
+  HDEM_TEMPLATE_FIBRE = 1,
+  HDEM_TEMPLATE_CORE_BLOCK,
+  HDEM_TEMPLATE_STEM,
+  HDEM_TEMPLATE_SPHERES
+} HdemTemplateType;
+
+typedef enum HdemPlaceAs {
+  HDEM_AS_BALLS = 0, /* free balls */
+  HDEM_AS_CLUMP,     /* one rigid clump per copy */
+  HDEM_AS_CLUSTER    /* balls bonded where they touch, one cluster id per copy */
+} HdemPlaceAs;
+
+typedef struct HdemPlace {
+  size_t struct_size;
+  HdemTemplateType type;
+  double size[3];             /* m, see HdemTemplateType */
+  size_t n_spheres;           /* SPHERES */
+  const double (*spheres)[4]; /* SPHERES: x, y, z, r (m) */
+  HdemPlaceAs as;
+  int32_t material;
+  int32_t bond_type;      /* CLUSTER: bond type (host->bond_type), else -1 */
+  double bond_gap;        /* m: members closer than this are bonded */
+  int mass_rule;          /* CLUMP: 0 = union of the spheres, 1 = sum (PFC 4) */
+  int64_t count;          /* copies; 0 = as many as make up `mass` */
+  double mass;            /* kg, when count == 0 */
+  int random;             /* 1: random positions in `region` and random orientations;
+                             0: one copy at position/orientation */
+  HdemRegion region;      /* random placement region (members stay inside) */
+  double position[3];     /* m: centre of mass of a single copy */
+  double orientation[4];  /* single copy: quaternion (w, x, y, z) of its frame */
+  double velocity[3];     /* m/s */
+  int64_t max_attempts;   /* per copy; 0 = a default */
+  int64_t first_ball;     /* OUT: index of the first ball made */
+  int64_t n_balls;        /* OUT: balls made */
+  int64_t first_clump;    /* OUT: index of the first clump (CLUMP) */
+  int64_t placed;         /* OUT: copies placed */
+  double placed_mass;     /* OUT: kg */
+  int64_t balls_per_copy; /* OUT */
+} HdemPlace;
+
 typedef enum HdemEnergy {
   HDEM_ENERGY_KINETIC = 1,         /* 1/2 sum m v^2 + I w^2 (J) */
   HDEM_ENERGY_STRAIN,              /* elastic energy in contacts and bonds (J) */
@@ -486,6 +534,24 @@ struct HdemHost {
   void (*result)(HdemSim *sim, const char *name, const char *unit, double value);
   double (*energy)(HdemSim *sim, HdemEnergy which);
   int64_t (*contact_count)(HdemSim *sim);
+
+  /* bonds: types are the names under `bonds:` in the experiment file */
+  int32_t (*bond_type)(HdemSim *sim, const char *name); /* -1 if not declared */
+  int (*bond_add)(HdemSim *sim, int32_t type, int64_t i, int64_t j);
+  /* bonds balls first..first+count-1 pairwise where their surfaces are at most
+   * `gap` apart and they share a cluster id; returns bonds made, -1 on error */
+  int64_t (*bond_touching)(HdemSim *sim, int32_t type, int64_t first, int64_t count, double gap);
+  int64_t (*bond_count)(HdemSim *sim);   /* intact bonds */
+  int64_t (*bonds_broken)(HdemSim *sim); /* bonds broken since the start */
+  /* connected pieces over intact bonds among clustered balls */
+  int64_t (*fragment_count)(HdemSim *sim);
+
+  /* templates, clumps */
+  int (*place)(HdemSim *sim, HdemPlace *spec);
+  int64_t (*clump_count)(HdemSim *sim);
+  /* dissolves clump `clump` into its balls, bonding touching members with
+   * `bond_type` (>= 0) within `gap` (PFC's clump -> cluster release) */
+  int (*clump_release)(HdemSim *sim, int64_t clump, int32_t bond_type, double gap);
 
   /* randomness: every stream derives from the experiment seed */
   double (*random_uniform)(HdemSim *sim); /* [0, 1) */

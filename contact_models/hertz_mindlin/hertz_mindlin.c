@@ -1,0 +1,417 @@
+/* hertz_mindlin.c — the Hertz–Mindlin contact model with damping from a
+ * coefficient of restitution.
+ *
+ * Normal force is total: Fn = 4/3 E* sqrt(R*) delta^1.5 (Hertz). Shear force
+ * is incremental with the Mindlin tangential stiffness kt = 8 G* sqrt(R*
+ * delta): each step the stored force is rotated into the new contact plane,
+ * dFs = -kt vt dt is added, and the result is capped at mu Fn (the elastic
+ * normal force; mu the smaller friction). `form: pfc` takes PFC 4's
+ * parametrisation instead (mean G and nu of the two entities, R~ = 2 RA RB /
+ * (RA + RB)); both reduce to Fn = Kh delta^1.5 and kt = Ct sqrt(delta) with
+ * per-pair constants, so one compute() serves both.
+ *
+ * Damping: dashpots c = sqrt(10/3) B sqrt(S m*) with S the tangent normal
+ * (or shear) stiffness, so c grows as delta^(1/4) and the restitution of a
+ * normal impact depends on B alone, not on the impact speed. `damping:
+ * liggghts` takes B = -ln e / sqrt(ln^2 e + pi^2) (LIGGGHTS, EDEM);
+ * `damping: exact` integrates the dimensionless impact and bisects for the B
+ * that rebounds with e. For this unclamped law the two agree (Antypov &
+ * Elliott 2011 show the closed form is exact; the bisection finds it to
+ * 2e-12). The total normal force is not clamped: it turns attractive late
+ * in a damped impact, as the law gives. The shear dashpot is off while
+ * sliding (as in linear). A wall material without youngs_modulus and
+ * shear_modulus is rigid: its compliance term vanishes. */
+#include <hempdem-plugin.h>
+#include <math.h>
+#include <string.h>
+
+static const HdemHost *host;
+
+enum { HERTZ_STANDARD = 0, HERTZ_PFC = 1 };
+enum { HERTZ_EXACT = 0, HERTZ_LIGGGHTS = 1 };
+
+typedef struct {
+  int form;           /* HERTZ_STANDARD or HERTZ_PFC */
+  int damping;        /* HERTZ_EXACT or HERTZ_LIGGGHTS */
+  double friction;    /* override of the friction coefficient, NAN = from materials */
+  double restitution; /* override of the restitution, NAN = from materials */
+} HertzParams;
+
+static const char *const hertz_forms[] = {"standard", "pfc", NULL};
+static const char *const hertz_dampings[] = {"exact", "liggghts", NULL};
+
+static const HdemParam hertz_params[] = {
+    {"form", HDEM_PARAM_CHOICE, offsetof(HertzParams, form), NULL, "standard", 0, 0, 0,
+     "standard (E*, G*, R*) or pfc (PFC 4: mean G and nu, R~ = 2 RA RB/(RA+RB))", hertz_forms},
+    {"damping", HDEM_PARAM_CHOICE, offsetof(HertzParams, damping), NULL, "exact", 0, 0, 0,
+     "exact (solved impact ODE) or liggghts (beta = ln e/sqrt(ln^2 e + pi^2)); both give e",
+     hertz_dampings},
+    {"friction", HDEM_PARAM_DOUBLE, offsetof(HertzParams, friction), "1", HDEM_OPTIONAL, 0,
+     HUGE_VAL, 0, "friction coefficient (default: the smaller of the materials')"},
+    {"restitution", HDEM_PARAM_DOUBLE, offsetof(HertzParams, restitution), "1", HDEM_OPTIONAL, 0, 1,
+     HDEM_PARAM_MIN_EXCLUSIVE,
+     "coefficient of restitution (default: the materials' mean, else no damping)"},
+    {NULL}};
+
+static const HdemHistoryField hertz_history[] = {
+    {"fs_x", "N", 1}, {"fs_y", "N", 1}, {"fs_z", "N", 1}};
+
+/* Everything a contact of one material pair needs. */
+typedef struct {
+  double cn;   /* Pa: Fn = cn sqrt(R*) delta^1.5 */
+  double ct;   /* Pa: kt = ct sqrt(R* delta) */
+  double mu;   /* friction coefficient */
+  double damp; /* dimensionless B of c = sqrt(10/3) B sqrt(S m*); 0 = no damping */
+  double g;    /* Pa: shear modulus of material a (the ball of a probe) */
+  double nu;   /* Poisson ratio of material a */
+} HertzPair;
+
+typedef struct {
+  HertzParams p;
+  HertzPair *pairs;
+  size_t n_pairs;
+  double *cache_e, *cache_b; /* restitutions solved already and their B (exact mode) */
+  size_t n_cache, cap_cache;
+} Hertz;
+
+/* ---------------- the dimensionless impact ---------------- */
+
+/* With delta = d0 x, t = (d0/v0) s and d0 = (m* v0^2 / Kh)^(2/5), a normal
+ * impact under Fn = Kh delta^1.5 + gamma sqrt(m* Kh) delta^(1/4) ddelta/dt is
+ *   x'' = -x^1.5 - gamma x^(1/4) x',   x(0) = 0, x'(0) = 1,
+ * and the restitution is -x' where x returns to 0: it depends on gamma only
+ * (gamma = sqrt(5) B). */
+static void
+hertz_rhs(double gamma, double x, double u, double *dx, double *du)
+{
+  double xp = x > 0.0 ? x : 0.0, q = sqrt(xp);
+  *dx = u;
+  *du = -xp * q - gamma * sqrt(q) * u;
+}
+
+static void
+hertz_rk4(double gamma, double h, double *x, double *u)
+{
+  double k1x, k1u, k2x, k2u, k3x, k3u, k4x, k4u;
+  hertz_rhs(gamma, *x, *u, &k1x, &k1u);
+  hertz_rhs(gamma, *x + 0.5 * h * k1x, *u + 0.5 * h * k1u, &k2x, &k2u);
+  hertz_rhs(gamma, *x + 0.5 * h * k2x, *u + 0.5 * h * k2u, &k3x, &k3u);
+  hertz_rhs(gamma, *x + h * k3x, *u + h * k3u, &k4x, &k4u);
+  *x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+  *u += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u);
+}
+
+/* Restitution of the dimensionless impact for damping gamma; 0 when the
+ * ball never leaves (gamma above about 2.2: it creeps back towards x = 0).
+ * RK4 whose steps shrink to 2 % of x / |x'| near x = 0, where x^(1/4) is
+ * singular; B comes out within 2e-12 of the closed form (Antypov & Elliott
+ * 2011), which it equals in exact arithmetic. */
+static double
+hertz_rebound(double gamma)
+{
+  const double h = 1e-3, s_max = 400.0;
+  double x = 0.0, u = 1.0, s = 0.0;
+  while (s < s_max) {
+    double step = fmin(h, fmax(1e-10, 0.02 * x / fabs(u)));
+    if (u < 0.0 && x + 1.5 * step * u < 0.0) step = x / -u; /* land on the surface */
+    hertz_rk4(gamma, step, &x, &u);
+    s += step;
+    if (u < 0.0 && x < 1e-13) return -u;
+  }
+  return 0.0;
+}
+
+/* The B for which a normal impact rebounds with e (bisection on gamma). */
+static double
+hertz_solve_b(double e)
+{
+  if (e >= 1.0) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  while (hertz_rebound(hi) > e) lo = hi, hi *= 2.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-13 * hi; it++) {
+    double mid = 0.5 * (lo + hi);
+    if (hertz_rebound(mid) > e)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi) / sqrt(5.0);
+}
+
+static double
+hertz_liggghts_b(double e)
+{
+  if (e >= 1.0) return 0.0;
+  double l = log(e);
+  return -l / sqrt(l * l + M_PI * M_PI);
+}
+
+/* B for restitution e in this instance's damping mode, solved once per e. */
+static double
+hertz_damping_b(Hertz *self, double e)
+{
+  if (self->p.damping == HERTZ_LIGGGHTS) return hertz_liggghts_b(e);
+  for (size_t k = 0; k < self->n_cache; k++)
+    if (self->cache_e[k] == e) return self->cache_b[k];
+  if (self->n_cache == self->cap_cache) {
+    size_t cap = self->cap_cache ? 2 * self->cap_cache : 8;
+    double *ce = host->alloc(cap * sizeof *ce), *cb = host->alloc(cap * sizeof *cb);
+    if (self->n_cache) {
+      memcpy(ce, self->cache_e, self->n_cache * sizeof *ce);
+      memcpy(cb, self->cache_b, self->n_cache * sizeof *cb);
+    }
+    host->free(self->cache_e);
+    host->free(self->cache_b);
+    self->cache_e = ce, self->cache_b = cb, self->cap_cache = cap;
+  }
+  double b = hertz_solve_b(e);
+  self->cache_e[self->n_cache] = e;
+  self->cache_b[self->n_cache] = b;
+  self->n_cache++;
+  return b;
+}
+
+/* ---------------- materials ---------------- */
+
+static void *
+hertz_create(HdemSim *sim, const void *params)
+{
+  (void)sim;
+  Hertz *self = host->alloc(sizeof *self);
+  memcpy(&self->p, params, sizeof self->p);
+  return self;
+}
+
+static void
+hertz_destroy(void *data)
+{
+  Hertz *self = data;
+  host->free(self->pairs);
+  host->free(self->cache_e);
+  host->free(self->cache_b);
+  host->free(self);
+}
+
+/* Elastic constants of one material. Returns 1 with E, G, nu set; 0 when
+ * the material has no modulus and may be rigid (a wall); -1 after an error. */
+static int
+hertz_elastic(HdemSim *sim, int32_t mat, int rigid_ok, double *E, double *G, double *nu)
+{
+  const char *name = host->material_name(sim, mat);
+  int he = host->material_get(sim, mat, "youngs_modulus", E);
+  int hg = host->material_get(sim, mat, "shear_modulus", G);
+  if (!he && !hg) {
+    if (rigid_ok) return 0;
+    host->error(sim,
+                "material '%s' has no youngs_modulus or shear_modulus, which the hertz_mindlin "
+                "model needs: set materials.%s.youngs_modulus (or shear_modulus)",
+                name, name);
+    return -1;
+  }
+  if (!host->material_get(sim, mat, "poisson_ratio", nu)) {
+    host->error(sim,
+                "material '%s' has no poisson_ratio, which the hertz_mindlin model needs: set "
+                "materials.%s.poisson_ratio",
+                name, name);
+    return -1;
+  }
+  if (he && hg && fabs(*E - 2.0 * *G * (1.0 + *nu)) > 1e-6 * *E) {
+    host->error(sim,
+                "material '%s': youngs_modulus %g Pa, shear_modulus %g Pa and poisson_ratio %g "
+                "disagree (E = 2 G (1 + nu)): give E or G, not both",
+                name, *E, *G, *nu);
+    return -1;
+  }
+  if (!he) *E = 2.0 * *G * (1.0 + *nu);
+  if (!hg) *G = *E / (2.0 * (1.0 + *nu));
+  return 1;
+}
+
+static int
+hertz_prepare(void *data, HdemSim *sim, size_t n_pairs, const HdemMaterialPair *pairs)
+{
+  Hertz *self = data;
+  HertzPair *t = host->alloc(n_pairs * sizeof *t);
+  for (size_t k = 0; k < n_pairs; k++) {
+    int32_t a = pairs[k].a, b = pairs[k].b;
+    int wall = pairs[k].wall;
+    HertzPair *q = &t[k];
+    double Ea, Ga, nua, Eb = 0, Gb = 0, nub = 0;
+    if (hertz_elastic(sim, a, 0, &Ea, &Ga, &nua) < 0) goto fail;
+    /* PFC's ball-wall contact uses the ball's G and nu only */
+    int hb = wall && self->p.form == HERTZ_PFC ? 0 : hertz_elastic(sim, b, wall, &Eb, &Gb, &nub);
+    if (hb < 0) goto fail;
+    q->g = Ga, q->nu = nua;
+    if (self->p.form == HERTZ_STANDARD) {
+      /* compliances; a rigid wall adds none */
+      double ce = (1.0 - nua * nua) / Ea, cg = 2.0 * (2.0 - nua) * (1.0 + nua) / Ea;
+      if (hb) {
+        ce += (1.0 - nub * nub) / Eb;
+        cg += 2.0 * (2.0 - nub) * (1.0 + nub) / Eb;
+      }
+      q->cn = 4.0 / 3.0 / ce; /* 4/3 E* */
+      q->ct = 8.0 / cg;       /* 8 G* */
+    } else {
+      double g = hb ? 0.5 * (Ga + Gb) : Ga, nu = hb ? 0.5 * (nua + nub) : nua;
+      /* R~ = f R*: f = 2 between balls, 1 against a wall. Kn = 2 <G> sqrt(2 R~) / (3 (1 -
+       * <nu>)) sqrt(delta), and ks = 2 (<G>^2 3 (1 - <nu>) R~)^(1/3) / (2 - <nu>) Fn^(1/3)
+       * reduces to 2 sqrt(2) <G> sqrt(R~ delta) / (2 - <nu>) */
+      double f = wall ? 1.0 : 2.0;
+      q->cn = 2.0 * g * sqrt(2.0 * f) / (3.0 * (1.0 - nu));
+      q->ct = 2.0 * M_SQRT2 * g * sqrt(f) / (2.0 - nu);
+    }
+    if (isnan(self->p.friction)) {
+      double mua = INFINITY, mub = INFINITY;
+      host->material_get(sim, a, "friction", &mua);
+      host->material_get(sim, b, "friction", &mub);
+      q->mu = fmin(mua, mub);
+      if (isinf(q->mu)) q->mu = 0.0; /* neither material sets friction: frictionless */
+    } else {
+      q->mu = self->p.friction;
+    }
+    double e = self->p.restitution;
+    if (isnan(e)) {
+      double ea = 0, eb = 0;
+      int ha = host->material_get(sim, a, "restitution", &ea);
+      int hr = host->material_get(sim, b, "restitution", &eb);
+      e = ha && hr ? 0.5 * (ea + eb) : ha ? ea : hr ? eb : 1.0;
+    }
+    q->damp = hertz_damping_b(self, e);
+  }
+  host->free(self->pairs);
+  self->pairs = t;
+  self->n_pairs = n_pairs;
+  return HDEM_OK;
+fail:
+  host->free(t);
+  return HDEM_ERROR;
+}
+
+/* ---------------- forces ---------------- */
+
+/* Reduced mass; a wall or a fixed ball (INFINITY) leaves the other's mass. */
+static inline double
+reduced_mass(double mi, double mj)
+{
+  if (isinf(mi)) return isinf(mj) ? 0.0 : mj;
+  if (isinf(mj)) return mi;
+  return mi * mj / (mi + mj);
+}
+
+/* R* = ri rj / (ri + rj); a wall (rj = 0) is flat: R* = ri. */
+static inline double
+reduced_radius(double ri, double rj)
+{
+  return rj > 0.0 ? ri * rj / (ri + rj) : ri;
+}
+
+static void
+hertz_compute(void *data, const HdemContactBatch *b)
+{
+  const Hertz *self = data;
+  const double sqrt_10_3 = 1.8257418583505538; /* sqrt(10/3) = 2 sqrt(5/6) */
+  double *hx = b->history[0], *hy = b->history[1], *hz = b->history[2];
+  for (size_t c = 0; c < b->n; c++) {
+    const HertzPair *q = &self->pairs[b->pair[c]];
+    double nx = b->nx[c], ny = b->ny[c], nz = b->nz[c];
+    double d = b->overlap[c] > 0.0 ? b->overlap[c] : 0.0;
+    double srd = sqrt(reduced_radius(b->ri[c], b->rj[c]) * d); /* sqrt(R* delta) */
+    double fn = q->cn * srd * d;                               /* elastic normal force */
+    double sn = 1.5 * q->cn * srd;                             /* dFn/ddelta */
+    double kt = q->ct * srd;
+    double vx = b->vx[c], vy = b->vy[c], vz = b->vz[c];
+    double vn = vx * nx + vy * ny + vz * nz;
+    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+
+    /* rotate the stored shear force into the current tangent plane */
+    double sx = hx[c], sy = hy[c], sz = hz[c];
+    double old2 = sx * sx + sy * sy + sz * sz;
+    double sdn = sx * nx + sy * ny + sz * nz;
+    sx -= sdn * nx, sy -= sdn * ny, sz -= sdn * nz;
+    double new2 = sx * sx + sy * sy + sz * sz;
+    if (new2 > 0.0) {
+      double r = sqrt(old2 / new2);
+      sx *= r, sy *= r, sz *= r;
+    }
+    double dt = b->dt;
+    sx -= kt * tx * dt, sy -= kt * ty * dt, sz -= kt * tz * dt;
+
+    double m = reduced_mass(b->mass_i[c], b->mass_j[c]);
+    double cn = sqrt_10_3 * q->damp * sqrt(sn * m), cs = sqrt_10_3 * q->damp * sqrt(kt * m);
+    double lost = cn * vn * vn * dt;
+    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
+    double dx = 0, dy = 0, dz = 0; /* shear dashpot force */
+    if (s2 > cap * cap) {
+      double s = sqrt(s2), r = cap / s;
+      if (kt > 0.0) lost += cap * (s - cap) / kt; /* work of the slip increment */
+      sx *= r, sy *= r, sz *= r;
+      s2 = cap * cap;
+    } else {
+      dx = -cs * tx, dy = -cs * ty, dz = -cs * tz;
+      lost += cs * (tx * tx + ty * ty + tz * tz) * dt;
+    }
+    hx[c] = sx, hy[c] = sy, hz[c] = sz;
+    double fnt = fn + cn * vn; /* total normal force pushing i away from j (may be < 0) */
+    b->fx[c] = -fnt * nx + sx + dx;
+    b->fy[c] = -fnt * ny + sy + dy;
+    b->fz[c] = -fnt * nz + sz + dz;
+    if (b->dissipation) b->dissipation[c] = lost;
+    if (b->energy) b->energy[c] = 0.4 * fn * d + (kt > 0.0 ? 0.5 * s2 / kt : 0.0);
+  }
+}
+
+/* Rayleigh time of a ball: pi r sqrt(rho / G) / (0.1631 nu + 0.8766). */
+static inline double
+rayleigh_time(double r, double mass, double g, double nu)
+{
+  double rho = mass / (4.0 / 3.0 * M_PI * r * r * r);
+  return M_PI * r * sqrt(rho / g) / (0.1631 * nu + 0.8766);
+}
+
+static void
+hertz_stiffness(void *data, const HdemContactBatch *b, double *kn, double *ks, double *kr)
+{
+  const Hertz *self = data;
+  for (size_t c = 0; c < b->n; c++) {
+    const HertzPair *q = &self->pairs[b->pair[c]];
+    kr[c] = 0.0;
+    if (b->overlap[c] <= 0.0) {
+      /* a probe: the stiffness whose sqrt(m / k) is the ball's Rayleigh time; no shear
+       * part, so the rotational estimate does not undercut it */
+      double tr = rayleigh_time(b->ri[c], b->mass_i[c], q->g, q->nu);
+      kn[c] = b->mass_i[c] / (tr * tr);
+      ks[c] = 0.0;
+      continue;
+    }
+    double srd = sqrt(reduced_radius(b->ri[c], b->rj[c]) * b->overlap[c]);
+    ks[c] = q->ct * srd;
+    kn[c] = fmax(1.5 * q->cn * srd, ks[c]); /* the larger of normal and shear */
+  }
+}
+
+static const HdemContactModelClass hertz_class = {
+    .struct_size = sizeof(HdemContactModelClass),
+    .name = "hertz_mindlin",
+    .description = "Hertz normal force, Mindlin shear stiffness with incremental shear and "
+                   "Coulomb slip, damping from restitution; materials: youngs_modulus or "
+                   "shear_modulus, poisson_ratio, friction, restitution",
+    .flags = HDEM_MODEL_NONLINEAR,
+    .params = hertz_params,
+    .params_size = sizeof(HertzParams),
+    .history = hertz_history,
+    .n_history = 3,
+    .create = hertz_create,
+    .prepare = hertz_prepare,
+    .compute = hertz_compute,
+    .stiffness = hertz_stiffness,
+    .destroy = hertz_destroy,
+};
+
+static int
+hertz_init(const HdemHost *h, HdemRegistrar *reg)
+{
+  host = h;
+  return h->register_contact_model(reg, &hertz_class);
+}
+
+HDEM_PLUGIN_DEFINE("hertz_mindlin", "0.1.0", "Hertz-Mindlin contact model", hertz_init)
