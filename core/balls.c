@@ -27,6 +27,7 @@ hdem_balls_clear(HdemBalls *b)
   g_free(b->rel);
   g_free(b->flags);
   g_free(b->doomed);
+  g_free(b->index_of);
   hdem_balls_init(b);
 }
 
@@ -60,6 +61,11 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
 {
   balls_reserve(b, b->n + 1);
   gint64 i = b->n++;
+  if (b->next_id >= b->index_cap) {
+    b->index_cap = MAX(64, 2 * b->index_cap);
+    b->index_of = g_renew(gint64, b->index_of, b->index_cap);
+  }
+  b->index_of[b->next_id] = i;
   b->id[i] = b->next_id++;
   for (int k = 0; k < 3; k++) {
     b->x[i][k] = x[k];
@@ -86,6 +92,7 @@ hdem_balls_sweep(HdemBalls *b, gint64 *map)
   for (gint64 i = 0; i < b->n; i++) {
     if (b->doomed[i]) {
       if (map) map[i] = -1;
+      b->index_of[b->id[i]] = -1;
       continue;
     }
     if (map) map[i] = k;
@@ -105,9 +112,43 @@ hdem_balls_sweep(HdemBalls *b, gint64 *map)
       MOVE3(rel);
       MOVE(flags);
       b->doomed[k] = FALSE;
+      b->index_of[b->id[k]] = k;
     }
     k++;
   }
   b->n = k;
   b->n_doomed = 0;
+}
+
+#define PERMUTE(field)                                                                             \
+  do {                                                                                             \
+    __typeof__(b->field) tmp = g_malloc_n((gsize)n, sizeof *b->field);                             \
+    for (gint64 k = 0; k < n; k++) memcpy(&tmp[k], &b->field[order[k]], sizeof *b->field);         \
+    memcpy(b->field, tmp, (gsize)n * sizeof *b->field);                                            \
+    g_free(tmp);                                                                                   \
+  } while (0)
+
+void
+hdem_balls_permute(HdemBalls *b, const gint64 *order, gint64 *map)
+{
+  gint64 n = b->n;
+  PERMUTE(id);
+  PERMUTE(x);
+  PERMUTE(v);
+  PERMUTE(w);
+  PERMUTE(f);
+  PERMUTE(t);
+  PERMUTE(radius);
+  PERMUTE(mass);
+  PERMUTE(inertia);
+  PERMUTE(material);
+  PERMUTE(cluster);
+  PERMUTE(clump);
+  PERMUTE(rel);
+  PERMUTE(flags);
+  PERMUTE(doomed);
+  for (gint64 k = 0; k < n; k++) {
+    b->index_of[b->id[k]] = k;
+    if (map) map[order[k]] = k;
+  }
 }

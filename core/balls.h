@@ -26,6 +26,8 @@ typedef struct {
   uint32_t *flags;   /* HDEM_BALL_* */
   gboolean *doomed;  /* marked by ball_remove, swept at the end of the step */
   gint64 n_doomed;   /* balls marked for removal */
+  gint64 *index_of;  /* index of the ball with id k, -1 once removed (length next_id) */
+  gint64 index_cap;  /* allocated length of index_of */
 } HdemBalls;
 
 void hdem_balls_init(HdemBalls *b);
@@ -36,5 +38,14 @@ gint64 hdem_balls_append(HdemBalls *b, const double x[3], double radius, double 
 /* Removes the balls marked doomed, keeping the order of the others. Writes
  * old->new index (or -1) into `map` (length = old n) if not NULL. */
 void hdem_balls_sweep(HdemBalls *b, gint64 *map);
+/* Reorders the balls: ball order[k] moves to index k (order is a
+ * permutation of 0..n-1). Writes old->new into `map` if not NULL. */
+void hdem_balls_permute(HdemBalls *b, const gint64 *order, gint64 *map);
+/* Index of the ball with id `id`, or -1. */
+static inline gint64
+hdem_balls_index(const HdemBalls *b, gint64 id)
+{
+  return id >= 0 && id < b->next_id ? b->index_of[id] : -1;
+}
 
 G_END_DECLS

@@ -118,13 +118,21 @@ hdem_bonds_remove_broken(HdemBonds *b, double time, const int64_t *ball_id)
 }
 
 void
-hdem_bonds_remap(HdemBonds *b, const gint64 *map)
+hdem_bonds_remap(HdemBonds *b, const gint64 *map, HdemBondFlipFn flip, void *flip_data)
 {
   gboolean *keep = g_new(gboolean, MAX(b->n, 1));
   for (gint64 k = 0; k < b->n; k++) {
     gint64 i = map[b->i[k]], j = map[b->j[k]];
     keep[k] = i >= 0 && j >= 0;
-    if (keep[k]) b->i[k] = (int32_t)i, b->j[k] = (int32_t)j; /* order is kept by the map */
+    if (!keep[k]) continue;
+    if (i > j) {
+      gint64 t = i;
+      i = j, j = t;
+      const gboolean *f = flip ? flip(flip_data, b->type[k]) : NULL;
+      for (guint c = 0; f && c < b->n_hist; c++)
+        if (f[c]) b->hist[c * b->cap + k] = -b->hist[c * b->cap + k];
+    }
+    b->i[k] = (int32_t)i, b->j[k] = (int32_t)j;
   }
   bonds_compact(b, keep);
   g_free(keep);

@@ -44,9 +44,13 @@ gint64 hdem_bonds_add(HdemBonds *b, gint64 i, gint64 j, gint16 type);
 gboolean hdem_bonds_has(HdemBonds *b, gint64 i, gint64 j);
 /* Removes the bonds whose status is non-zero, recording each break. */
 void hdem_bonds_remove_broken(HdemBonds *b, double time, const int64_t *ball_id);
-/* Maps ball indices after balls were removed (map[old] = new or -1); bonds
- * of removed balls disappear without a break record. */
-void hdem_bonds_remap(HdemBonds *b, const gint64 *map);
+/* The history fields of bond type `type` negated when a bond's ends swap. */
+typedef const gboolean *(*HdemBondFlipFn)(void *data, int16_t type);
+
+/* Maps ball indices after balls were removed or reordered (map[old] = new or
+ * -1); bonds of removed balls disappear without a break record; a bond
+ * whose ends change order is swapped and its flagged history negated. */
+void hdem_bonds_remap(HdemBonds *b, const gint64 *map, HdemBondFlipFn flip, void *flip_data);
 /* Rebuilds the per-ball adjacency if needed. */
 void hdem_bonds_index(HdemBonds *b, gint64 n_balls);
 

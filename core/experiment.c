@@ -52,6 +52,7 @@ typedef struct {
   double skin;
   double overlap_warning;
   int64_t max_steps;
+  int64_t sort_every;
 } Solver;
 
 #define S(f) offsetof(Solver, f)
@@ -72,6 +73,8 @@ static const HdemParam solver_table[] = {
      HDEM_PARAM_MIN_EXCLUSIVE, "overlap / radius above which the summary warns"},
     {"max_steps", HDEM_PARAM_INT, S(max_steps), NULL, OPT, 1, 9.2e18, 0,
      "upper bound on the number of steps"},
+    {"sort_every", HDEM_PARAM_INT, S(sort_every), NULL, "20", 0, 1e9, 0,
+     "reorder balls along a space-filling curve every this many neighbour rebuilds (0: never)"},
     {NULL}};
 
 typedef struct {
@@ -313,6 +316,7 @@ setup_solver(HdemSim *sim, const HdemNode *node, GError **error)
   sim->duration = isnan(s.duration) ? INFINITY : s.duration;
   sim->max_steps = s.max_steps == INT64_MIN ? G_MAXINT64 : s.max_steps;
   sim->max_overlap_warn = s.overlap_warning;
+  sim->sort_every = s.sort_every;
   sim->nb.skin = s.skin; /* NAN = from the mean radius once balls exist */
   hdem_params_clear(solver_table, &s);
   return ok;
@@ -450,10 +454,13 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     double skin = sim->nb.skin;
     hdem_neighbor_init(&sim->nb, nh, nh);
     sim->nb.skin = skin;
+    sim->nb.threads = sim->threads;
     default_skin(sim);
-    sim->batch = g_new0(HdemBatchBuf *, MAX(sim->models->len, 1));
-    for (guint m = 0; m < sim->models->len; m++)
-      sim->batch[m] = hdem_batch_new(g_ptr_array_index(sim->models, m));
+    guint nm = sim->models->len;
+    sim->batch = g_new0(HdemBatchBuf *, MAX(nm, 1) * (gsize)sim->threads);
+    for (int t = 0; t < sim->threads; t++)
+      for (guint m = 0; m < nm; m++)
+        sim->batch[(gsize)t * nm + m] = hdem_batch_new(g_ptr_array_index(sim->models, m));
     ok = hdem_histories_setup(sim, top.histories, error) && hdem_sim_update_timestep(sim, error);
     if (ok && !(sim->dt > 0)) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,

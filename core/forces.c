@@ -8,6 +8,8 @@
 #include "sim.h"
 
 #include "geometry.h"
+#include "order.h"
+#include "threads.h"
 
 #include <math.h>
 #include <string.h>
@@ -60,10 +62,11 @@ typedef struct {
   double bond_energy; /* J stored in bonds */
   double dissipation; /* J dissipated this step */
   gint64 contacts;
-  double max_ratio;    /* overlap / smaller radius */
-  gint64 over;         /* contacts above the warning ratio */
-  gint64 broken;       /* bonds broken in this evaluation */
-  gboolean unmodelled; /* a touching pair with no model */
+  gint64 pair_contacts; /* the ball-ball part of contacts */
+  double max_ratio;     /* overlap / smaller radius */
+  gint64 over;          /* contacts above the warning ratio */
+  gint64 broken;        /* bonds broken in this evaluation */
+  gboolean unmodelled;  /* a touching pair with no model */
   int32_t unmodelled_a, unmodelled_b;
 } ForceSums;
 
@@ -203,6 +206,16 @@ static gboolean
 neighbor_update(HdemSim *sim)
 {
   if (!hdem_neighbor_needs_rebuild(&sim->nb, &sim->balls, &sim->walls)) return FALSE;
+  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) {
+    gint64 *perm = hdem_sim_sort_balls(sim);
+    if (perm && sim->remap) { /* old list -> after removals -> after sorting */
+      for (gint64 k = 0; k < sim->nb.n0; k++)
+        if (sim->remap[k] >= 0) sim->remap[k] = perm[sim->remap[k]];
+      g_free(perm);
+    } else if (perm) {
+      sim->remap = perm;
+    }
+  }
   hdem_neighbor_build(&sim->nb, &sim->balls, &sim->walls, sim->remap, pair_flip, sim);
   g_clear_pointer(&sim->remap, g_free);
   return TRUE;
@@ -276,22 +289,31 @@ pair_kinematics(const HdemBalls *B, gint64 i, gint64 j, const double n[3], doubl
   w[0] = wi[0] - wj[0], w[1] = wi[1] - wj[1], w[2] = wi[2] - wj[2];
 }
 
-static void
-flush_all(HdemSim *sim, guint first, guint last, const Target *t, ForceSums *sums, const Pass *pass)
+/* The batch buffer of model m for thread tid. */
+static inline HdemBatchBuf *
+thread_batch(const HdemSim *sim, int tid, gint16 m)
 {
-  for (guint m = first; m < last; m++)
-    batch_flush(sim, g_ptr_array_index(sim->models, m), sim->batch[m], t, sums, pass);
+  return sim->batch[(gsize)tid * sim->models->len + (gsize)m];
 }
 
-/* Ball-ball entries. */
 static void
-pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+flush_all(HdemSim *sim, int tid, guint first, guint last, const Target *t, ForceSums *sums,
+          const Pass *pass)
+{
+  for (guint m = first; m < last; m++)
+    batch_flush(sim, g_ptr_array_index(sim->models, m), thread_batch(sim, tid, (gint16)m), t, sums,
+                pass);
+}
+
+/* Ball-ball entries k0 .. k1-1, with thread tid's batches. */
+static void
+pairs_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
 {
   HdemBalls *B = &sim->balls;
   HdemPairList *L = &sim->nb.pairs;
   const Target t = pair_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
-  for (gint64 k = 0; k < L->n; k++) {
+  for (gint64 k = k0; k < k1; k++) {
     gint64 i = L->i[k], j = L->j[k];
     double dx = B->x[j][0] - B->x[i][0];
     double dy = B->x[j][1] - B->x[i][1];
@@ -323,19 +345,22 @@ pairs_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
     double overlap, li, lj, v[3], w[3];
     pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
-    HdemBatchBuf *bb = sim->batch[model];
+    HdemBatchBuf *bb = thread_batch(sim, tid, model);
     batch_push(bb, &t, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj,
                ball_mass(sim, i), ball_mass(sim, j), li, lj);
-    if (!pass->stiffness) note_overlap(sim, sums, overlap, MIN(ri, rj));
+    if (!pass->stiffness) {
+      note_overlap(sim, sums, overlap, MIN(ri, rj));
+      sums->pair_contacts++;
+    }
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
-  flush_all(sim, 0, sim->n_contact_models, &t, sums, pass);
+  flush_all(sim, tid, 0, sim->n_contact_models, &t, sums, pass);
 }
 
-/* Ball-wall entries. */
+/* Ball-wall entries k0 .. k1-1. */
 static void
-walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+walls_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
 {
   HdemBalls *B = &sim->balls;
   HdemPairList *L = &sim->nb.walls;
@@ -343,7 +368,7 @@ walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
   const Target t = wall_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
   const int32_t *prim_body = (const int32_t *)W->prim_body->data;
-  for (gint64 k = 0; k < L->n; k++) {
+  for (gint64 k = k0; k < k1; k++) {
     gint64 i = L->i[k];
     gint32 p = L->j[k];
     const HdemPrimitive *prim = &g_array_index(W->prims, HdemPrimitive, p);
@@ -377,24 +402,24 @@ walls_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
                    B->v[i][1] - vw[1] + li * (wi[2] * n[0] - wi[0] * n[2]),
                    B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0])};
     double w[3] = {wi[0] - body->w[0], wi[1] - body->w[1], wi[2] - body->w[2]};
-    HdemBatchBuf *bb = sim->batch[model];
+    HdemBatchBuf *bb = thread_batch(sim, tid, model);
     batch_push(bb, &t, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0,
                ball_mass(sim, i), INFINITY, li, 0.0);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, ri);
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
-  flush_all(sim, 0, sim->n_contact_models, &t, sums, pass);
+  flush_all(sim, tid, 0, sim->n_contact_models, &t, sums, pass);
 }
 
-/* Bonds: every intact bond, touching or not. */
+/* Bonds k0 .. k1-1: every intact bond, touching or not. */
 static void
-bonds_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
+bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
 {
   HdemBalls *B = &sim->balls;
   HdemBonds *Bd = &sim->bonds;
   const Target t = bond_target(sim);
-  for (gint64 k = 0; k < Bd->n; k++) {
+  for (gint64 k = k0; k < k1; k++) {
     gint64 i = Bd->i[k], j = Bd->j[k];
     double dx = B->x[j][0] - B->x[i][0];
     double dy = B->x[j][1] - B->x[i][1];
@@ -406,13 +431,65 @@ bonds_phase(HdemSim *sim, ForceSums *sums, const Pass *pass)
     double overlap, li, lj, v[3], w[3];
     pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
     gint16 model = Bd->type[k];
-    HdemBatchBuf *bb = sim->batch[model];
+    HdemBatchBuf *bb = thread_batch(sim, tid, model);
     batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], ball_mass(sim, i),
                ball_mass(sim, j), li, lj);
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
-  flush_all(sim, sim->n_contact_models, sim->models->len, &t, sums, pass);
+  flush_all(sim, tid, sim->n_contact_models, sim->models->len, &t, sums, pass);
+}
+
+/* Entries per unit of work. Fixed, so that every partial sum covers the same
+ * entries whatever the number of threads, and the totals are bit-identical. */
+#define CHUNK 2048
+
+typedef void (*PhaseFn)(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums,
+                        const Pass *pass);
+
+static void
+sums_merge(ForceSums *total, const ForceSums *part)
+{
+  total->energy += part->energy;
+  total->bond_energy += part->bond_energy;
+  total->dissipation += part->dissipation;
+  total->contacts += part->contacts;
+  total->pair_contacts += part->pair_contacts;
+  total->over += part->over;
+  total->broken += part->broken;
+  total->max_ratio = MAX(total->max_ratio, part->max_ratio);
+  if (part->unmodelled && !total->unmodelled) {
+    total->unmodelled = TRUE;
+    total->unmodelled_a = part->unmodelled_a;
+    total->unmodelled_b = part->unmodelled_b;
+  }
+}
+
+/* Runs a phase over n entries in chunks on the threads; the stiffness pass
+ * adds into per-ball arrays and stays on one thread. */
+static void
+run_phase(HdemSim *sim, PhaseFn fn, gint64 n, ForceSums *total, const Pass *pass)
+{
+  gint64 chunks = (n + CHUNK - 1) / CHUNK;
+  if (chunks == 0) return;
+  if (pass->stiffness || chunks == 1 || sim->threads == 1) {
+    for (gint64 c = 0; c < chunks; c++) {
+      ForceSums part = {0};
+      fn(sim, c * CHUNK, MIN(n, (c + 1) * CHUNK), 0, &part, pass);
+      sums_merge(total, &part);
+    }
+    return;
+  }
+  ForceSums *part = g_new0(ForceSums, chunks);
+#pragma omp parallel num_threads(sim->threads)
+  {
+    int tid = hdem_thread_id();
+#pragma omp for schedule(dynamic, 1)
+    for (gint64 c = 0; c < chunks; c++)
+      fn(sim, c * CHUNK, MIN(n, (c + 1) * CHUNK), tid, &part[c], pass);
+  }
+  for (gint64 c = 0; c < chunks; c++) sums_merge(total, &part[c]);
+  g_free(part);
 }
 
 /* Loads on the wall bodies: serial, in entry order. */
@@ -461,6 +538,7 @@ gather(HdemSim *sim)
   HdemBonds *Bd = &sim->bonds;
   hdem_bonds_index(Bd, B->n);
   const double *pf = sim->pair_f, *wf = sim->wall_f, *bf = Bd->slots;
+#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 4096)
   for (gint64 i = 0; i < B->n; i++) {
     double m = B->mass[i];
     double f0 = m * sim->gravity[0], f1 = m * sim->gravity[1], f2 = m * sim->gravity[2];
@@ -499,6 +577,7 @@ gather(HdemSim *sim)
     B->t[i][0] = t0, B->t[i][1] = t1, B->t[i][2] = t2;
   }
   HdemClumps *C = &sim->clumps;
+#pragma omp parallel for schedule(static) num_threads(sim->threads) if (C->n > 256)
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
     double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
@@ -531,9 +610,9 @@ hdem_sim_forces(HdemSim *sim, GError **error)
 
   ForceSums sums = {0};
   const Pass pass = {FALSE, NULL, NULL};
-  pairs_phase(sim, &sums, &pass);
-  walls_phase(sim, &sums, &pass);
-  bonds_phase(sim, &sums, &pass);
+  run_phase(sim, pairs_phase, sim->nb.pairs.n, &sums, &pass);
+  run_phase(sim, walls_phase, sim->nb.walls.n, &sums, &pass);
+  run_phase(sim, bonds_phase, sim->bonds.n, &sums, &pass);
   if (sums.broken) {
     /* a bond that breaks in this step has already stopped acting */
     hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
@@ -542,6 +621,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   wall_loads(sim);
 
   sim->contacts = sums.contacts;
+  sim->pair_contacts = sums.pair_contacts;
   sim->max_overlap_ratio = sums.max_ratio;
   if (sums.max_ratio > sim->worst_overlap_ratio) {
     sim->worst_overlap_ratio = sums.max_ratio;
@@ -574,7 +654,7 @@ probe_one(HdemSim *sim, gint64 i, gint16 model, gint32 pair, gboolean wall, doub
 {
   HdemBalls *B = &sim->balls;
   const HdemModel *m = g_ptr_array_index(sim->models, model);
-  HdemBatchBuf *bb = sim->batch[model];
+  HdemBatchBuf *bb = thread_batch(sim, 0, model);
   HdemContactBatch *b = &bb->b;
   double r = B->radius[i];
   static const double up[3] = {0, 0, 1}, zero[3] = {0, 0, 0};
@@ -610,9 +690,9 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   HdemBalls *B = &sim->balls;
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  pairs_phase(sim, &sums, &pass);
-  walls_phase(sim, &sums, &pass);
-  bonds_phase(sim, &sums, &pass);
+  run_phase(sim, pairs_phase, sim->nb.pairs.n, &sums, &pass);
+  run_phase(sim, walls_phase, sim->nb.walls.n, &sums, &pass);
+  run_phase(sim, bonds_phase, sim->bonds.n, &sums, &pass);
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {
     if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) continue;

@@ -133,9 +133,17 @@ node_read(HdemSim *sim, const HdemNode *map, const HdemParam *table, void *out)
 {
   HdemParamContext ctx = hdem_sim_param_context(sim);
   GError *e = NULL;
-  if (hdem_params_read(map, table, out, &ctx, &e)) return HDEM_OK;
-  set_sim_error(sim, e);
-  return HDEM_ERROR;
+  if (!hdem_params_read(map, table, out, &ctx, &e)) {
+    set_sim_error(sim, e);
+    return HDEM_ERROR;
+  }
+  /* strings belong to the host for the run (HdemParam): freed with the sim */
+  for (const HdemParam *p = table; p->name; p++)
+    if (p->type == HDEM_PARAM_STRING || p->type == HDEM_PARAM_PATH) {
+      char *str = *(char **)((char *)out + p->offset);
+      if (str) g_ptr_array_add(sim->owned, str);
+    }
+  return HDEM_OK;
 }
 
 static int

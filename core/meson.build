@@ -13,6 +13,7 @@ core_sources = files(
   'json.c',
   'materials.c',
   'neighbor.c',
+  'order.c',
   'params.c',
   'quantities.c',
   'registry.c',
@@ -23,6 +24,7 @@ core_sources = files(
   'summary.c',
   'sweep.c',
   'templates.c',
+  'threads.c',
   'units.c',
   'walls.c',
   'wallspec.c',
@@ -35,7 +37,7 @@ registry_c_args = [
 ]
 
 core_inc = include_directories('.', 'include/hempdem')
-core_deps = [glib, yaml, hdf5, dl, m]
+core_deps = [glib, yaml, hdf5, dl, m, openmp]
 hempdem_core = static_library('hempdem-core', core_sources, version_h,
   include_directories : [core_inc, abi_inc],
   c_args : registry_c_args,

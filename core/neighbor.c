@@ -151,6 +151,100 @@ sort_row(int32_t *a, gint64 n)
   }
 }
 
+typedef struct {
+  HdemNeighbor *nb;
+  const HdemBalls *b;
+  HdemWalls *w;
+  const gint64 *cell_of; /* cell of each ball */
+  const gint64 *dims;    /* cells per axis */
+  double skin;           /* m */
+} BuildCtx;
+
+/* Appends the partners of rows lo..hi-1 to `partners` and their counts to `lens`. */
+typedef void (*RowsFn)(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partners);
+
+/* Balls j > i within the skin, row by row, each row sorted. */
+static void
+pair_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partners)
+{
+  const HdemNeighbor *nb = c->nb;
+  const HdemBalls *b = c->b;
+  const gint64 *dims = c->dims;
+  for (gint64 i = lo; i < hi; i++) {
+    gint64 ci = c->cell_of[i];
+    gint64 cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
+    guint before = partners->len;
+    for (gint64 z = MAX(cz - 1, 0); z <= MIN(cz + 1, dims[2] - 1); z++)
+      for (gint64 y = MAX(cy - 1, 0); y <= MIN(cy + 1, dims[1] - 1); y++)
+        for (gint64 x = MAX(cx - 1, 0); x <= MIN(cx + 1, dims[0] - 1); x++) {
+          gint64 cell = (z * dims[1] + y) * dims[0] + x;
+          for (gint64 s = nb->cell_start[cell]; s < nb->cell_start[cell + 1]; s++) {
+            gint64 j = nb->cell_ball[s];
+            if (j <= i) continue;
+            double dx = b->x[j][0] - b->x[i][0];
+            double dy = b->x[j][1] - b->x[i][1];
+            double dz = b->x[j][2] - b->x[i][2];
+            double cut = b->radius[i] + b->radius[j] + c->skin;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) {
+              int32_t jj = (int32_t)j;
+              g_array_append_val(partners, jj);
+            }
+          }
+        }
+    gint64 len = partners->len - before;
+    sort_row(&g_array_index(partners, int32_t, before), len);
+    g_array_append_val(lens, len);
+  }
+}
+
+/* Wall primitives within the skin of each ball. */
+static void
+wall_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partners)
+{
+  const HdemBalls *b = c->b;
+  guint n_prims = c->w->prims->len;
+  for (gint64 i = lo; i < hi; i++) {
+    guint before = partners->len;
+    for (guint p = 0; p < n_prims; p++) {
+      double dist, normal[3];
+      if (hdem_primitive_query(&g_array_index(c->w->prims, HdemPrimitive, p), b->x[i], b->radius[i],
+                               c->skin, &dist, normal)) {
+        int32_t pp = (int32_t)p;
+        g_array_append_val(partners, pp);
+      }
+    }
+    gint64 len = partners->len - before;
+    g_array_append_val(lens, len);
+  }
+}
+
+/* Runs `rows` over contiguous blocks of rows on the threads and joins the
+ * blocks in order: the result does not depend on the number of threads. */
+static void
+build_rows(const BuildCtx *c, RowsFn rows, GArray **lens_out, GArray **partners_out)
+{
+  gint64 n = c->b->n;
+  int T = (n > 8192 && c->nb->threads > 1) ? c->nb->threads : 1;
+  GArray **lens = g_new(GArray *, T), **parts = g_new(GArray *, T);
+#pragma omp parallel for schedule(static, 1) num_threads(T) if (T > 1)
+  for (int t = 0; t < T; t++) {
+    gint64 lo = n * t / T, hi = n * (t + 1) / T;
+    lens[t] = g_array_sized_new(FALSE, FALSE, sizeof(gint64), (guint)(hi - lo));
+    parts[t] = g_array_sized_new(FALSE, FALSE, sizeof(int32_t), (guint)(4 * (hi - lo)));
+    rows(c, lo, hi, lens[t], parts[t]);
+  }
+  for (int t = 1; t < T; t++) {
+    g_array_append_vals(lens[0], lens[t]->data, lens[t]->len);
+    g_array_append_vals(parts[0], parts[t]->data, parts[t]->len);
+    g_array_free(lens[t], TRUE);
+    g_array_free(parts[t], TRUE);
+  }
+  *lens_out = lens[0];
+  *partners_out = parts[0];
+  g_free(lens);
+  g_free(parts);
+}
+
 void
 hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64 *map,
                     HdemFlipFn flip, void *flip_data)
@@ -197,55 +291,15 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
   for (gint64 i = 0; i < n; i++) nb->cell_ball[fill[cell_of[i]]++] = i;
   g_free(fill);
 
-  /* --- ball-ball half list: row i holds j > i within the skin --- */
-  GArray *row_len = g_array_sized_new(FALSE, FALSE, sizeof(gint64), (guint)n);
-  GArray *partners = g_array_sized_new(FALSE, FALSE, sizeof(int32_t), (guint)(n * 4));
-  for (gint64 i = 0; i < n; i++) {
-    gint64 ci = cell_of[i];
-    gint64 cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
-    guint before = partners->len;
-    for (gint64 z = MAX(cz - 1, 0); z <= MIN(cz + 1, dims[2] - 1); z++)
-      for (gint64 y = MAX(cy - 1, 0); y <= MIN(cy + 1, dims[1] - 1); y++)
-        for (gint64 x = MAX(cx - 1, 0); x <= MIN(cx + 1, dims[0] - 1); x++) {
-          gint64 c = (z * dims[1] + y) * dims[0] + x;
-          for (gint64 s = nb->cell_start[c]; s < nb->cell_start[c + 1]; s++) {
-            gint64 j = nb->cell_ball[s];
-            if (j <= i) continue;
-            double dx = b->x[j][0] - b->x[i][0];
-            double dy = b->x[j][1] - b->x[i][1];
-            double dz = b->x[j][2] - b->x[i][2];
-            double cut = b->radius[i] + b->radius[j] + skin;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) {
-              int32_t jj = (int32_t)j;
-              g_array_append_val(partners, jj);
-            }
-          }
-        }
-    gint64 len = partners->len - before;
-    sort_row(&g_array_index(partners, int32_t, before), len);
-    g_array_append_val(row_len, len);
-  }
+  /* --- ball-ball half list, then ball-wall candidates, built in parallel
+   * over contiguous blocks of rows and joined in row order --- */
+  BuildCtx ctx = {nb, b, w, cell_of, dims, skin};
+  GArray *row_len, *partners;
+  build_rows(&ctx, pair_rows, &row_len, &partners);
   g_free(cell_of);
   pairlist_install(&nb->pairs, n, row_len, partners, map, TRUE, flip, flip_data);
   g_array_free(row_len, TRUE);
-
-  /* --- ball-wall candidates: primitives within the skin of each ball --- */
-  guint n_prims = w->prims->len;
-  row_len = g_array_sized_new(FALSE, FALSE, sizeof(gint64), (guint)n);
-  partners = g_array_new(FALSE, FALSE, sizeof(int32_t));
-  for (gint64 i = 0; i < n; i++) {
-    guint before = partners->len;
-    for (guint p = 0; p < n_prims; p++) {
-      double dist, normal[3];
-      if (hdem_primitive_query(&g_array_index(w->prims, HdemPrimitive, p), b->x[i], b->radius[i],
-                               skin, &dist, normal)) {
-        int32_t pp = (int32_t)p;
-        g_array_append_val(partners, pp);
-      }
-    }
-    gint64 len = partners->len - before;
-    g_array_append_val(row_len, len);
-  }
+  build_rows(&ctx, wall_rows, &row_len, &partners);
   pairlist_install(&nb->walls, n, row_len, partners, map, FALSE, NULL, NULL);
   g_array_free(row_len, TRUE);
 

@@ -44,6 +44,7 @@ typedef struct {
   double *r0;         /* radii at the last rebuild (m) */
   gint64 n0;          /* balls at the last rebuild */
   gint64 builds;      /* rebuilds so far */
+  int threads;        /* threads the build may use */
   /* cell grid scratch */
   gint64 *cell_start, *cell_ball;
   gint64 n_cells_alloc;

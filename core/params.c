@@ -40,6 +40,8 @@ params_expected(const HdemParam *p)
       return g_strdup("true or false");
     case HDEM_PARAM_STRING:
       return g_strdup("a string");
+    case HDEM_PARAM_PATH:
+      return g_strdup("a file path");
     case HDEM_PARAM_CHOICE:
       out = g_string_new("one of: ");
       for (gsize i = 0; p->choices != NULL && p->choices[i] != NULL; i++)
@@ -72,6 +74,8 @@ hdem_param_describe_type(const HdemParam *param)
       return g_strdup("boolean (true/false)");
     case HDEM_PARAM_STRING:
       return g_strdup("string");
+    case HDEM_PARAM_PATH:
+      return g_strdup("file path (relative to the experiment file)");
     case HDEM_PARAM_CHOICE:
       out = g_string_new("one of: ");
       for (gsize i = 0; param->choices != NULL && param->choices[i] != NULL; i++)
@@ -358,6 +362,7 @@ params_store_absent(const HdemParam *p, void *field)
       *(int *)field = 0;
       break;
     case HDEM_PARAM_STRING:
+    case HDEM_PARAM_PATH:
       *(char **)field = NULL;
       break;
     case HDEM_PARAM_CHOICE:
@@ -414,6 +419,15 @@ params_value(const HdemNode *node, const HdemParam *p, void *field, const HdemPa
       if (node->kind != HDEM_NODE_SCALAR) return params_fail_kind(node, p, bad, msg);
       *(char **)field = g_strdup(node->text);
       return TRUE;
+    case HDEM_PARAM_PATH: {
+      if (node->kind != HDEM_NODE_SCALAR) return params_fail_kind(node, p, bad, msg);
+      /* relative to the file the value was written in ("<--set>": the working directory) */
+      gboolean in_file = node->file && node->file[0] != '<';
+      char *dir = in_file ? g_path_get_dirname(node->file) : g_get_current_dir();
+      *(char **)field = g_canonicalize_filename(node->text, dir);
+      g_free(dir);
+      return TRUE;
+    }
     case HDEM_PARAM_CHOICE: {
       int v = 0;
       if (!params_choice(node, p, &v, bad, msg)) return FALSE;
@@ -515,7 +529,7 @@ hdem_param_parse(const HdemNode *node, const HdemParam *param, void *field,
 static gboolean
 params_owns_memory(const HdemParam *p)
 {
-  return p->type == HDEM_PARAM_STRING || p->type == HDEM_PARAM_NODE;
+  return p->type == HDEM_PARAM_STRING || p->type == HDEM_PARAM_PATH || p->type == HDEM_PARAM_NODE;
 }
 
 static void
@@ -531,7 +545,7 @@ hdem_params_clear(const HdemParam *table, void *out)
   const char *default_file = g_intern_string(PARAMS_DEFAULT_FILE);
   for (const HdemParam *p = table; p != NULL && p->name != NULL; p++) {
     void *field = (char *)out + p->offset;
-    if (p->type == HDEM_PARAM_STRING) {
+    if (p->type == HDEM_PARAM_STRING || p->type == HDEM_PARAM_PATH) {
       g_free(*(char **)field);
       *(char **)field = NULL;
     } else if (p->type == HDEM_PARAM_NODE) {

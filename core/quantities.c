@@ -49,6 +49,8 @@ typedef enum {
   Q_TOTAL,
   Q_BALANCE,
   Q_CONTACTS,
+  Q_PAIR_CONTACTS,
+  Q_COORDINATION,
   Q_MAX_OVERLAP,
   Q_BALLS,
   Q_BONDS,
@@ -101,6 +103,12 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
       break;
     case Q_CONTACTS:
       *out = (double)sim->contacts;
+      break;
+    case Q_PAIR_CONTACTS:
+      *out = (double)sim->pair_contacts;
+      break;
+    case Q_COORDINATION:
+      *out = sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0;
       break;
     case Q_MAX_OVERLAP:
       *out = sim->max_overlap_ratio;
@@ -202,6 +210,8 @@ hdem_quantities_register_builtin(HdemSim *sim)
       {"energy.total", "J", Q_TOTAL},
       {"energy.balance", "J", Q_BALANCE},
       {"contacts.count", "1", Q_CONTACTS},
+      {"contacts.pairs", "1", Q_PAIR_CONTACTS},
+      {"contacts.coordination", "1", Q_COORDINATION},
       {"contacts.max_overlap_ratio", "1", Q_MAX_OVERLAP},
       {"balls.count", "1", Q_BALLS},
       {"bonds.count", "1", Q_BONDS},

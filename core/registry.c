@@ -175,6 +175,7 @@ param_field_layout(HdemParamType type, size_t *size, size_t *align)
       *align = _Alignof(int);
       return TRUE;
     case HDEM_PARAM_STRING:
+    case HDEM_PARAM_PATH:
     case HDEM_PARAM_NODE:
       *size = sizeof(void *);
       *align = _Alignof(void *);

@@ -226,6 +226,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     ok = hdem_snapshot_write(sim, res, snapshots++, &e);
     snapshot_at = 0;
   }
+  gint64 loop_start = g_get_monotonic_time();
   while (ok && !finished(sim, &e)) {
     sim->want_energy = schedule_next_due(&hist, sim->step, sim->time, sim->dt);
     ok = hdem_sim_step(sim, &e);
@@ -247,6 +248,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
       last_progress = now;
     }
   }
+  sim->loop_time = (g_get_monotonic_time() - loop_start) / 1e6;
   if (e == NULL && ok && sampled_at != sim->step) ok = hdem_histories_sample(sim, &e);
   if (show_progress) progress(sim, (double)start, TRUE);
   gboolean run_ok = ok && e == NULL;

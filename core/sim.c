@@ -3,6 +3,7 @@
 #include "sim.h"
 
 #include "geometry.h"
+#include "threads.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -13,6 +14,7 @@ model_free(gpointer data)
 {
   HdemModel *m = data;
   if (m->self && m->cls->destroy) m->cls->destroy(m->self);
+  if (m->params && m->cls->params) hdem_params_clear(m->cls->params, m->params);
   g_free(m->params);
   g_free(m->label);
   g_free(m->name);
@@ -62,7 +64,8 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->duration = INFINITY;
   sim->max_steps = G_MAXINT64;
   sim->max_overlap_warn = 0.1;
-  sim->threads = 1;
+  sim->threads = hdem_default_threads();
+  sim->sort_every = 20;
   hdem_materials_init(&sim->materials);
   hdem_balls_init(&sim->balls);
   hdem_walls_init(&sim->walls);
@@ -74,6 +77,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
   g_array_set_clear_func(sim->results, result_clear);
   sim->warnings = g_ptr_array_new_with_free_func(g_free);
+  sim->owned = g_ptr_array_new_with_free_func(g_free);
   return sim;
 }
 
@@ -82,15 +86,19 @@ hdem_sim_free(HdemSim *sim)
 {
   if (!sim) return;
   if (sim->machine && sim->machine_cls->destroy) sim->machine_cls->destroy(sim->machine);
+  if (sim->machine_params && sim->machine_cls->params)
+    hdem_params_clear(sim->machine_cls->params, sim->machine_params);
   g_free(sim->machine_params);
   if (sim->batch)
-    for (guint m = 0; m < sim->models->len; m++) hdem_batch_free(sim->batch[m]);
+    for (gsize k = 0; k < (gsize)sim->models->len * (gsize)sim->threads; k++)
+      hdem_batch_free(sim->batch[k]);
   g_free(sim->batch);
   g_ptr_array_free(sim->models, TRUE);
   g_ptr_array_free(sim->quantities, TRUE);
   g_ptr_array_free(sim->histories, TRUE);
   g_array_free(sim->results, TRUE);
   g_ptr_array_free(sim->warnings, TRUE);
+  g_ptr_array_free(sim->owned, TRUE);
   hdem_neighbor_clear(&sim->nb);
   hdem_bonds_clear(&sim->bonds);
   hdem_clumps_clear(&sim->clumps);
@@ -312,16 +320,22 @@ clump_members_follow(HdemSim *sim, gint64 c, gboolean positions)
   }
 }
 
-/* Damped half kick: v += h (F + Fd) / m with Fd = -alpha |F| sign(v) per
- * component (PFC local damping), likewise for spin; clumps kick their
- * momentum and angular momentum. Branch-free so the ball loop vectorises.
- * Returns FALSE when a velocity is not finite. */
-static gboolean
-kick(HdemSim *sim, double h)
+#define BALL_BLOCK 4096 /* balls per block of a deterministic parallel sum */
+
+typedef struct {
+  HdemSim *sim;
+  double h; /* half step (s) */
+} KickCtx;
+
+/* Damped half kick of balls lo..hi-1; returns the damping work, or NaN when
+ * a velocity is not finite. */
+static double
+kick_block(void *data, long lo, long hi)
 {
-  HdemBalls *B = &sim->balls;
-  double alpha = sim->damping, work = 0.0, poison = 0.0;
-  for (gint64 i = 0; i < B->n; i++) {
+  KickCtx *c = data;
+  HdemBalls *B = &c->sim->balls;
+  double alpha = c->sim->damping, h = c->h, work = 0.0, poison = 0.0;
+  for (gint64 i = lo; i < hi; i++) {
     uint32_t fl = B->flags[i];
     gboolean member = B->clump[i] >= 0;
     double lin = (fl & HDEM_BALL_FIX_VELOCITY) || member ? 0.0 : h / B->mass[i];
@@ -340,6 +354,19 @@ kick(HdemSim *sim, double h)
       poison += (vn - vn) + (wn - wn); /* NaN once anything is not finite */
     }
   }
+  return work + poison;
+}
+
+/* Damped half kick: v += h (F + Fd) / m with Fd = -alpha |F| sign(v) per
+ * component (PFC local damping), likewise for spin; clumps kick their
+ * momentum and angular momentum. Returns FALSE when a velocity is not
+ * finite. */
+static gboolean
+kick(HdemSim *sim, double h)
+{
+  KickCtx ctx = {sim, h};
+  double work = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kick_block, &ctx);
+  double alpha = sim->damping, poison = 0.0;
   HdemClumps *C = &sim->clumps;
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
@@ -358,14 +385,16 @@ kick(HdemSim *sim, double h)
     hdem_clumps_update_spin(C, c);
     clump_members_follow(sim, c, FALSE);
   }
+  if (isnan(work + poison)) return FALSE;
   sim->e_damping -= work;
-  return !isnan(poison);
+  return TRUE;
 }
 
 static void
 drift(HdemSim *sim, double dt)
 {
   HdemBalls *B = &sim->balls;
+#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 4 * BALL_BLOCK)
   for (gint64 i = 0; i < B->n; i++) {
     if (B->clump[i] >= 0) continue;
     for (int k = 0; k < 3; k++) B->x[i][k] += dt * B->v[i][k];
@@ -446,7 +475,7 @@ hdem_sim_step(HdemSim *sim, GError **error)
     gint64 old_n = sim->balls.n;
     gint64 *map = g_new(gint64, old_n);
     hdem_balls_sweep(&sim->balls, map);
-    hdem_bonds_remap(&sim->bonds, map);
+    hdem_bonds_remap(&sim->bonds, map, NULL, NULL); /* removal keeps the order */
     if (sim->remap) { /* compose with an earlier removal since the last rebuild */
       for (gint64 k = 0; k < sim->nb.n0; k++)
         if (sim->remap[k] >= 0) sim->remap[k] = map[sim->remap[k]];
@@ -514,54 +543,82 @@ hdem_sim_set_radius(HdemSim *sim, gint64 i, double radius)
 gint64
 hdem_sim_ball_index(const HdemSim *sim, gint64 id)
 {
-  /* ids grow with insertion and removal keeps order: the id array is sorted */
+  return hdem_balls_index(&sim->balls, id);
+}
+
+void
+hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes)
+{
   const HdemBalls *B = &sim->balls;
-  gint64 lo = 0, hi = B->n;
-  while (lo < hi) {
-    gint64 mid = (lo + hi) / 2;
-    if (B->id[mid] < id)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  return lo < B->n && B->id[lo] == id ? lo : -1;
+  /* per ball: id, x, v, w, f, t, radius, mass, inertia, material, cluster, clump, rel,
+   * flags, doomed, index_of, neighbour x0 and r0 */
+  gsize per_ball = 8 + 6 * 24 + 3 * 8 + 4 + 8 + 8 + 24 + 4 + sizeof(gboolean) + 8 + 24 + 8;
+  *ball_bytes = (gint64)per_ball * B->cap;
+  const HdemPairList *P = &sim->nb.pairs, *W = &sim->nb.walls;
+  /* per entry: j, i, touching, history, 9 result slots; per row: start (+ cstart); col */
+  gsize per_entry = 4 + 4 + 1 + 8 * P->n_hist + 9 * 8;
+  *list_bytes = (gint64)(per_entry * (gsize)(P->cap + W->cap) + 8 * (gsize)P->cap +
+                         16 * (gsize)(P->n_rows + 1) + 8 * (gsize)(W->n_rows + 1));
 }
 
 /* ---------------- energies ---------------- */
 
+static double
+kinetic_block(void *data, long lo, long hi)
+{
+  const HdemBalls *B = data;
+  double e = 0.0;
+  for (gint64 i = lo; i < hi; i++) {
+    if (B->clump[i] >= 0) continue; /* counted with its clump */
+    const double *v = B->v[i], *w = B->w[i];
+    e += B->mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+         B->inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  }
+  return e;
+}
+
 double
 hdem_sim_kinetic_energy(const HdemSim *sim)
 {
-  const HdemBalls *B = &sim->balls;
   const HdemClumps *C = &sim->clumps;
-  double e = 0.0;
+  double e =
+      hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kinetic_block, (void *)&sim->balls);
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
     const double *v = C->v[c], *w = C->w[c], *L = C->L[c];
     e += C->mass[c] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + w[0] * L[0] + w[1] * L[1] +
          w[2] * L[2];
   }
-  for (gint64 i = 0; i < B->n; i++) {
-    if (B->clump[i] >= 0) continue;
-    const double *v = B->v[i], *w = B->w[i];
-    e += B->mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
-         B->inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  }
   return 0.5 * e;
+}
+
+typedef struct {
+  const HdemBalls *B;
+  const double *g; /* gravity (m/s^2) */
+} PotentialCtx;
+
+static double
+potential_block(void *data, long lo, long hi)
+{
+  const PotentialCtx *c = data;
+  const HdemBalls *B = c->B;
+  const double *g = c->g;
+  double e = 0.0;
+  for (gint64 i = lo; i < hi; i++)
+    if (B->clump[i] < 0)
+      e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
+  return e;
 }
 
 double
 hdem_sim_potential_energy(const HdemSim *sim)
 {
-  const HdemBalls *B = &sim->balls;
   const HdemClumps *C = &sim->clumps;
   const double *g = sim->gravity;
-  double e = 0.0;
+  PotentialCtx ctx = {&sim->balls, g};
+  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, potential_block, &ctx);
   for (gint64 c = 0; c < C->n; c++)
     if (!C->released[c])
       e -= C->mass[c] * (g[0] * C->x[c][0] + g[1] * C->x[c][1] + g[2] * C->x[c][2]);
-  for (gint64 i = 0; i < B->n; i++)
-    if (B->clump[i] < 0)
-      e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
   return e;
 }

@@ -143,8 +143,10 @@ struct HdemSim {
   GPtrArray *quantities;        /* HdemQuantity * */
   GPtrArray *histories;         /* HdemHistory * */
   GArray *results;              /* HdemResult */
+  GPtrArray *owned;             /* char *: strings handed to plugins, freed with the sim */
   GPtrArray *warnings;          /* char *, unique */
   gint64 contacts;              /* ball-ball + ball-wall contacts touching in the last evaluation */
+  gint64 pair_contacts;         /* the ball-ball part of `contacts` */
   double max_overlap_ratio;     /* largest overlap / min radius in the last evaluation */
   double e_damping;             /* J dissipated by local damping */
   double e_contact_dissipation; /* J dissipated in contacts */
@@ -160,9 +162,11 @@ struct HdemSim {
   gboolean warned_unmodelled;   /* the "no contact model for this pair" warning was given */
   gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
   gint64 next_cluster;          /* cluster id given to the next cluster or clump */
+  gint64 sort_every;            /* reorder balls in space every this many rebuilds, 0 never */
   gboolean dt_stale;            /* the automatic time step must be re-estimated */
 
   HdemOutputSettings output;
+  double loop_time; /* wall-clock seconds spent in the step loop */
 
   /* control */
   gboolean stop_requested;
@@ -215,6 +219,10 @@ HdemParamContext hdem_sim_param_context(HdemSim *sim);
  * ("FILE:LINE:COL: error: ...") keeps its location first and gets the
  * prefix after it. */
 void hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...) G_GNUC_PRINTF(3, 4);
+
+/* Bytes held by the ball store and by the neighbour lists with their
+ * per-entry results (the engine's main arrays). */
+void hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes);
 
 /* Energies (J). */
 double hdem_sim_kinetic_energy(const HdemSim *sim);

@@ -49,6 +49,8 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_number(j, sim->time);
   hdem_json_key(j, "wall_time_s");
   hdem_json_number(j, wall_time);
+  hdem_json_key(j, "loop_time_s");
+  hdem_json_number(j, sim->loop_time);
   hdem_json_key(j, "threads");
   hdem_json_int(j, sim->threads);
   hdem_json_key(j, "seed");
@@ -69,6 +71,22 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   }
   hdem_json_key(j, "contacts_final");
   hdem_json_int(j, sim->contacts);
+  hdem_json_key(j, "coordination_final");
+  hdem_json_number(j, sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0);
+  gint64 ball_bytes, list_bytes;
+  hdem_sim_memory(sim, &ball_bytes, &list_bytes);
+  hdem_json_key(j, "memory");
+  hdem_json_begin_object(j);
+  hdem_json_key(j, "balls_bytes");
+  hdem_json_int(j, ball_bytes);
+  hdem_json_key(j, "neighbor_bytes");
+  hdem_json_int(j, list_bytes);
+  hdem_json_key(j, "bytes_per_ball");
+  hdem_json_number(j,
+                   sim->balls.n ? (double)(ball_bytes + list_bytes) / (double)sim->balls.n : 0.0);
+  hdem_json_key(j, "neighbor_entries");
+  hdem_json_int(j, sim->nb.pairs.n + sim->nb.walls.n);
+  hdem_json_end_object(j);
   hdem_json_key(j, "results");
   hdem_summary_results(j, sim->results);
   hdem_json_key(j, "histories");

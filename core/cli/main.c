@@ -5,6 +5,7 @@
 #include "describe.h"
 #include "host.h"
 #include "run.h"
+#include "threads.h"
 
 static const char *usage_text =
     "Usage: hempdem COMMAND [OPTION...]\n"
@@ -22,6 +23,8 @@ static const char *usage_text =
     "                      --set machine.params.normal_stress=\"67.8 kPa\"\n"
     "  --out DIR           output directory (overrides output.dir)\n"
     "  --plugin-path DIRS  extra plugin directories (colon-separated)\n"
+    "  --threads N         threads (default $HEMPDEM_THREADS, else all cores);\n"
+    "                      results do not depend on it\n"
     "  --quiet             no progress bar or messages\n"
     "\n"
     "  hempdem --version   print the version and plugin ABI\n"
@@ -35,7 +38,9 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
                   char **plugin_path_out, char **out_out, char ***sets_out)
 {
   gboolean quiet = FALSE;
+  int threads = 0;
   GOptionEntry entries[] = {
+      {"threads", 'j', 0, G_OPTION_ARG_INT, &threads, "threads (default: all cores)", "N"},
       {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out, "override a config value", "PATH=VALUE"},
       {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory", "DIR"},
       {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out, "extra plugin directories",
@@ -65,6 +70,11 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
   opt->out_dir = *out_out;
   opt->plugin_path = *plugin_path_out;
   opt->quiet = quiet;
+  if (threads < 0) {
+    g_printerr("hempdem %s: --threads must be >= 1\n", command);
+    return HDEM_EXIT_INPUT;
+  }
+  if (threads > 0) hdem_set_default_threads(threads);
   return HDEM_EXIT_OK;
 }
 

@@ -4,6 +4,8 @@
  * clusters; runs until solver.duration. Quantities come from `histories:`. */
 #include <hempdem-plugin.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const HdemHost *host;
@@ -14,6 +16,7 @@ typedef struct {
   const HdemNode *generate;  /* list of random fills */
   const HdemNode *particles; /* list of template placements */
   const HdemNode *bonds;     /* list of explicit bonds between balls */
+  const HdemNode *import;    /* list of ball files to read */
 } SceneParams;
 
 static const HdemParam scene_params[] = {
@@ -27,6 +30,8 @@ static const HdemParam scene_params[] = {
      "list of template placements: {template, sizes, as, bond, count | mass | position, ...}"},
     {"bonds", HDEM_PARAM_NODE, offsetof(SceneParams, bonds), NULL, HDEM_OPTIONAL, 0, 0, 0,
      "list of bonds between explicit balls: {type, ids: [i, j]}"},
+    {"import", HDEM_PARAM_NODE, offsetof(SceneParams, import), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of ball files: {file, material, radius}; columns x y z [radius vx vy vz]"},
     {NULL}};
 
 typedef struct {
@@ -486,6 +491,119 @@ scene_bonds(HdemSim *sim, const HdemNode *list)
   return HDEM_OK;
 }
 
+typedef struct {
+  const char *file; /* path */
+  int32_t material;
+  double radius; /* m: radius of balls whose file has no radius column */
+} ImportSpec;
+
+static const HdemParam import_table[] = {
+    {"file", HDEM_PARAM_PATH, offsetof(ImportSpec, file), NULL, NULL, 0, 0, 0,
+     "text file: a LAMMPS dump (ITEM: ATOMS header) or a first line naming the columns "
+     "(x y z, optional radius, vx vy vz; other columns are ignored)"},
+    {"material", HDEM_PARAM_MATERIAL, offsetof(ImportSpec, material), NULL, NULL, 0, 0, 0,
+     "material of the balls"},
+    {"radius", HDEM_PARAM_DOUBLE, offsetof(ImportSpec, radius), "m", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "radius when the file has no radius column"},
+    {NULL}};
+
+enum { COL_X, COL_Y, COL_Z, COL_R, COL_VX, COL_VY, COL_VZ, N_COLS };
+static const char *const col_names[N_COLS] = {"x", "y", "z", "radius", "vx", "vy", "vz"};
+
+/* Reads balls from a text file; errors name the file and line. */
+static int
+import_file(HdemSim *sim, const HdemNode *where, const ImportSpec *s)
+{
+  FILE *f = fopen(s->file, "r");
+  if (!f) return host->node_error(sim, where, "cannot read %s", s->file);
+  char line[4096];
+  int col[N_COLS], n_fields = 0, header = 0, dump = 0, lineno = 0, rc = HDEM_OK;
+  for (int k = 0; k < N_COLS; k++) col[k] = -1;
+  while (fgets(line, sizeof line, f)) {
+    lineno++;
+    char *text = line;
+    while (*text == ' ' || *text == '\t') text++;
+    if (*text == '\n' || *text == '\0') continue;
+    if (!header) {
+      /* a LAMMPS dump: skip to "ITEM: ATOMS"; otherwise the first line names the columns */
+      if (strncmp(text, "ITEM:", 5) == 0) {
+        dump = 1;
+        if (strncmp(text, "ITEM: ATOMS", 11) != 0) continue;
+        text += 11;
+      } else if (dump) {
+        continue; /* values between ITEM lines */
+      } else if (*text == '#') {
+        text++;
+      }
+      char *save = NULL;
+      for (char *tok = strtok_r(text, " \t\n", &save); tok; tok = strtok_r(NULL, " \t\n", &save)) {
+        for (int k = 0; k < N_COLS; k++)
+          if (strcmp(tok, col_names[k]) == 0) col[k] = n_fields;
+        n_fields++;
+      }
+      if (col[COL_X] < 0 || col[COL_Y] < 0 || col[COL_Z] < 0 || n_fields > 64) {
+        rc = host->node_error(sim, where,
+                              "%s:%d: the header must name the columns x, y and z (at most 64 "
+                              "columns)",
+                              s->file, lineno);
+        break;
+      }
+      if (col[COL_R] < 0 && isnan(s->radius)) {
+        rc = host->node_error(sim, where, "%s has no radius column: give `radius:`", s->file);
+        break;
+      }
+      header = 1;
+      continue;
+    }
+    if (strncmp(text, "ITEM:", 5) == 0) break; /* the next frame of a dump */
+    double v[64];
+    int got = 0;
+    char *p = text, *end;
+    while (got < n_fields) {
+      v[got] = strtod(p, &end);
+      if (end == p) break;
+      p = end;
+      got++;
+    }
+    if (got != n_fields) {
+      rc = host->node_error(sim, where, "%s:%d: expected %d numbers, read %d", s->file, lineno,
+                            n_fields, got);
+      break;
+    }
+    HdemBallInit b = {sizeof b};
+    for (int k = 0; k < 3; k++) {
+      b.position[k] = v[col[COL_X + k]];
+      b.velocity[k] = col[COL_VX + k] >= 0 ? v[col[COL_VX + k]] : 0.0;
+    }
+    b.radius = col[COL_R] >= 0 ? v[col[COL_R]] : s->radius;
+    b.material = s->material;
+    b.cluster = -1;
+    if (host->ball_add(sim, &b) < 0) {
+      rc = host->error_at(sim, where);
+      break;
+    }
+  }
+  if (rc == HDEM_OK && !header)
+    rc = host->node_error(sim, where, "%s holds no balls (no header naming x, y, z)", s->file);
+  fclose(f);
+  return rc;
+}
+
+static int
+scene_import(HdemSim *sim, const HdemNode *list)
+{
+  if (!list) return HDEM_OK;
+  if (host->node_kind(list) != HDEM_NODE_SEQ)
+    return host->node_error(sim, list, "expected a list of {file, material, radius}");
+  for (size_t k = 0; k < host->node_len(list); k++) {
+    const HdemNode *item = host->node_item(list, k);
+    ImportSpec s;
+    if (host->node_read(sim, item, import_table, &s) != HDEM_OK) return HDEM_ERROR;
+    if (import_file(sim, item, &s) != HDEM_OK) return HDEM_ERROR;
+  }
+  return HDEM_OK;
+}
+
 static void scene_destroy(void *data);
 
 static void *
@@ -496,7 +614,7 @@ scene_create(HdemSim *sim, const void *params)
   if (host->walls_from_node(sim, p->walls) != HDEM_OK || scene_balls(sim, p->balls) != HDEM_OK ||
       scene_fills(self, sim, p->generate) != HDEM_OK ||
       scene_particles(self, sim, p->particles) != HDEM_OK ||
-      scene_bonds(sim, p->bonds) != HDEM_OK) {
+      scene_bonds(sim, p->bonds) != HDEM_OK || scene_import(sim, p->import) != HDEM_OK) {
     scene_destroy(self);
     return NULL;
   }

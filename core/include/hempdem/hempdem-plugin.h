@@ -107,8 +107,10 @@ typedef enum HdemParamType {
   HDEM_PARAM_VEC3,             /* double[3]: three quantities in `unit` */
   HDEM_PARAM_MATERIAL,         /* int32_t: index of a material named in `materials:` */
   HDEM_PARAM_NODE,             /* const HdemNode *: a raw subtree the plugin reads itself */
-  HDEM_PARAM_QUANTITY_OR_STEPS /* double: a time ("0.05 s", > 0) or a step count (bare
-                                  integer, stored negated: -100 = every 100 steps) */
+  HDEM_PARAM_QUANTITY_OR_STEPS, /* double: a time ("0.05 s", > 0) or a step count (bare
+                                   integer, stored negated: -100 = every 100 steps) */
+  HDEM_PARAM_PATH               /* const char *: a file path; a relative one is resolved
+                                   against the directory of the experiment file */
 } HdemParamType;
 
 enum {

@@ -1,0 +1,40 @@
+/* threads.c — deterministic parallel sums and the thread count. */
+#include "threads.h"
+
+#include <glib.h>
+#include <stdlib.h>
+
+static int default_threads;
+
+double
+hdem_block_sum(long n, long block, int threads, double (*f)(void *ctx, long lo, long hi), void *ctx)
+{
+  long blocks = (n + block - 1) / block;
+  if (blocks <= 1 || threads <= 1) {
+    double s = 0.0;
+    for (long b = 0; b < blocks; b++) s += f(ctx, b * block, MIN(n, (b + 1) * block));
+    return s;
+  }
+  double *part = g_new(double, blocks);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long b = 0; b < blocks; b++) part[b] = f(ctx, b * block, MIN(n, (b + 1) * block));
+  double s = 0.0;
+  for (long b = 0; b < blocks; b++) s += part[b];
+  g_free(part);
+  return s;
+}
+
+int
+hdem_default_threads(void)
+{
+  if (default_threads > 0) return default_threads;
+  const char *env = g_getenv("HEMPDEM_THREADS");
+  int n = env ? atoi(env) : 0;
+  return n > 0 ? n : hdem_threads_available();
+}
+
+void
+hdem_set_default_threads(int threads)
+{
+  default_threads = threads;
+}
