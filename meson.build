@@ -17,6 +17,9 @@ abi_major = 1
 abi_minor = 0
 
 cc = meson.get_compiler('c')
+if get_option('native')
+  add_project_arguments('-march=native', language : 'c')
+endif
 add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-initializers', language : 'c')
 
 glib = dependency('glib-2.0', version : '>= 2.66')

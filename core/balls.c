@@ -21,6 +21,8 @@ hdem_balls_clear(HdemBalls *b)
   g_free(b->radius);
   g_free(b->mass);
   g_free(b->inertia);
+  g_free(b->inv_mass);
+  g_free(b->inv_inertia);
   g_free(b->material);
   g_free(b->cluster);
   g_free(b->clump);
@@ -47,6 +49,8 @@ balls_reserve(HdemBalls *b, gint64 need)
   GROW(radius, cap);
   GROW(mass, cap);
   GROW(inertia, cap);
+  GROW(inv_mass, cap);
+  GROW(inv_inertia, cap);
   GROW(material, cap);
   GROW(cluster, cap);
   GROW(clump, cap);
@@ -71,9 +75,7 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
     b->x[i][k] = x[k];
     b->v[i][k] = b->w[i][k] = b->f[i][k] = b->t[i][k] = 0.0;
   }
-  b->radius[i] = radius;
-  b->mass[i] = mass;
-  b->inertia[i] = 0.4 * mass * radius * radius;
+  hdem_balls_set_mass(b, i, mass, radius);
   b->material[i] = material;
   b->cluster[i] = -1;
   b->clump[i] = -1;
@@ -106,6 +108,8 @@ hdem_balls_sweep(HdemBalls *b, gint64 *map)
       MOVE(radius);
       MOVE(mass);
       MOVE(inertia);
+      MOVE(inv_mass);
+      MOVE(inv_inertia);
       MOVE(material);
       MOVE(cluster);
       MOVE(clump);
@@ -141,6 +145,8 @@ hdem_balls_permute(HdemBalls *b, const gint64 *order, gint64 *map)
   PERMUTE(radius);
   PERMUTE(mass);
   PERMUTE(inertia);
+  PERMUTE(inv_mass);
+  PERMUTE(inv_inertia);
   PERMUTE(material);
   PERMUTE(cluster);
   PERMUTE(clump);

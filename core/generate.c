@@ -12,7 +12,7 @@
 
 /* Solid fraction at which random sequential placement still succeeds
  * quickly; denser targets are placed smaller and grown by the caller. */
-#define PLACEABLE_FRACTION 0.25
+#define PLACEABLE_FRACTION 0.2
 
 typedef struct {
   double x[3], r; /* centre and radius (m) */

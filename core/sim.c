@@ -335,11 +335,26 @@ kick_block(void *data, long lo, long hi)
   KickCtx *c = data;
   HdemBalls *B = &c->sim->balls;
   double alpha = c->sim->damping, h = c->h, work = 0.0, poison = 0.0;
+  if (alpha == 0.0) { /* undamped: the plain kick */
+    for (gint64 i = lo; i < hi; i++) {
+      uint32_t fl = B->flags[i];
+      gboolean member = B->clump[i] >= 0;
+      double lin = (fl & HDEM_BALL_FIX_VELOCITY) || member ? 0.0 : h * B->inv_mass[i];
+      double rot = (fl & HDEM_BALL_FIX_SPIN) || member ? 0.0 : h * B->inv_inertia[i];
+      for (int k = 0; k < 3; k++) {
+        double vn = B->v[i][k] + B->f[i][k] * lin, wn = B->w[i][k] + B->t[i][k] * rot;
+        B->v[i][k] = vn;
+        B->w[i][k] = wn;
+        poison += (vn - vn) + (wn - wn);
+      }
+    }
+    return poison;
+  }
   for (gint64 i = lo; i < hi; i++) {
     uint32_t fl = B->flags[i];
     gboolean member = B->clump[i] >= 0;
-    double lin = (fl & HDEM_BALL_FIX_VELOCITY) || member ? 0.0 : h / B->mass[i];
-    double rot = (fl & HDEM_BALL_FIX_SPIN) || member ? 0.0 : h / B->inertia[i];
+    double lin = (fl & HDEM_BALL_FIX_VELOCITY) || member ? 0.0 : h * B->inv_mass[i];
+    double rot = (fl & HDEM_BALL_FIX_SPIN) || member ? 0.0 : h * B->inv_inertia[i];
     for (int k = 0; k < 3; k++) {
       double F = B->f[i][k], v = B->v[i][k];
       double Fd = local_damping(alpha, F, v);
@@ -535,9 +550,7 @@ hdem_sim_set_radius(HdemSim *sim, gint64 i, double radius)
 {
   HdemBalls *B = &sim->balls;
   double s = radius / B->radius[i];
-  B->mass[i] *= s * s * s;
-  B->radius[i] = radius;
-  B->inertia[i] = 0.4 * B->mass[i] * radius * radius;
+  hdem_balls_set_mass(B, i, B->mass[i] * s * s * s, radius);
 }
 
 gint64

@@ -29,6 +29,7 @@ engine_tests = {
   'hertz' : 'test-hertz.c',
   'bonds' : 'test-bonds.c',
   'particles' : 'test-particles.c',
+  'threads' : 'test-threads.c',
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),
