@@ -37,13 +37,7 @@ bonds_reserve(HdemBonds *b, gint64 need)
   b->j = g_renew(int32_t, b->j, cap);
   b->type = g_renew(int16_t, b->type, cap);
   b->status = g_renew(int32_t, b->status, cap);
-  b->slots = g_renew(double, b->slots, 9 * cap);
-  /* history columns move to the new stride */
-  double *h = g_new0(double, (gsize)b->n_hist *cap);
-  for (guint f = 0; f < b->n_hist; f++)
-    if (b->hist) memcpy(h + f * cap, b->hist + f * b->cap, sizeof(double) * (gsize)b->n);
-  g_free(b->hist);
-  b->hist = h;
+  b->slots = g_renew(double, b->slots, 9 * cap);  b->hist = g_renew(double, b->hist, (gsize)b->n_hist * cap);
   b->cap = cap;
 }
 
@@ -56,7 +50,7 @@ hdem_bonds_add(HdemBonds *b, gint64 i, gint64 j, gint16 type)
   b->j[k] = (int32_t)MAX(i, j);
   b->type[k] = type;
   b->status[k] = 0;
-  for (guint f = 0; f < b->n_hist; f++) b->hist[f * b->cap + k] = 0.0;
+  for (guint f = 0; f < b->n_hist; f++) b->hist[k * b->n_hist + f] = 0.0;
   b->installed++;
   b->dirty = TRUE;
   return k;
@@ -91,7 +85,7 @@ bonds_compact(HdemBonds *b, const gboolean *keep)
       b->type[m] = b->type[k];
       b->status[m] = b->status[k];
       memcpy(b->slots + 9 * m, b->slots + 9 * k, 9 * sizeof(double));
-      for (guint f = 0; f < b->n_hist; f++) b->hist[f * b->cap + m] = b->hist[f * b->cap + k];
+      for (guint f = 0; f < b->n_hist; f++) b->hist[m * b->n_hist + f] = b->hist[k * b->n_hist + f];
     }
     m++;
   }
@@ -111,7 +105,7 @@ hdem_bonds_remove_broken(HdemBonds *b, double time, const int64_t *ball_id)
     HdemBondBreak br = {time, ball_id[b->i[k]], ball_id[b->j[k]], b->type[k], b->status[k]};
     g_array_append_val(b->breaks, br);
     for (guint f = 0; f < b->n_hist; f++)
-      g_array_append_val(b->break_hist, b->hist[f * b->cap + k]);
+      g_array_append_val(b->break_hist, b->hist[k * b->n_hist + f]);
   }
   if (any) bonds_compact(b, keep);
   g_free(keep);
@@ -130,7 +124,7 @@ hdem_bonds_remap(HdemBonds *b, const gint64 *map, HdemBondFlipFn flip, void *fli
       i = j, j = t;
       const gboolean *f = flip ? flip(flip_data, b->type[k]) : NULL;
       for (guint c = 0; f && c < b->n_hist; c++)
-        if (f[c]) b->hist[c * b->cap + k] = -b->hist[c * b->cap + k];
+        if (f[c]) b->hist[k * b->n_hist + c] = -b->hist[k * b->n_hist + c];
     }
     b->i[k] = (int32_t)i, b->j[k] = (int32_t)j;
   }

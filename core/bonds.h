@@ -24,7 +24,7 @@ typedef struct {
   int32_t *i, *j;     /* ball indices, i < j */
   int16_t *type;      /* model index in sim->models */
   guint n_hist;       /* history columns (the largest of the bond models) */
-  double *hist;       /* n_hist columns of length cap */
+  double *hist;       /* n_hist values per bond: hist[k * n_hist + f] */
   double *slots;      /* 9 per bond: force on i, moment on i, moment on j */
   int32_t *status;    /* break mode reported in the last evaluation, 0 = intact */
   gint64 installed;   /* bonds installed since the start */

@@ -82,8 +82,8 @@ typedef struct {
 typedef enum { ENTRY_PAIR, ENTRY_WALL, ENTRY_BOND } EntryKind;
 typedef struct {
   EntryKind kind;
-  double *hist;      /* history columns of the entries */
-  gsize stride;      /* column length */
+  double *hist;      /* history of the entries: hist[k * stride + f] */
+  gsize stride;      /* history values per entry */
   double *slots;     /* 9 doubles per entry */
   int32_t *status;   /* per entry break status (bonds), or NULL */
   const int32_t *bi; /* ball i of each entry */
@@ -94,21 +94,21 @@ static Target
 pair_target(HdemSim *sim)
 {
   HdemPairList *L = &sim->nb.pairs;
-  return (Target){ENTRY_PAIR, L->hist, (gsize)L->cap, sim->pair_f, NULL, L->i, L->j};
+  return (Target){ENTRY_PAIR, L->hist, L->n_hist, sim->pair_f, NULL, L->i, L->j};
 }
 
 static Target
 wall_target(HdemSim *sim)
 {
   HdemPairList *L = &sim->nb.walls;
-  return (Target){ENTRY_WALL, L->hist, (gsize)L->cap, sim->wall_f, NULL, L->i, NULL};
+  return (Target){ENTRY_WALL, L->hist, L->n_hist, sim->wall_f, NULL, L->i, NULL};
 }
 
 static Target
 bond_target(HdemSim *sim)
 {
   HdemBonds *Bd = &sim->bonds;
-  return (Target){ENTRY_BOND, Bd->hist, (gsize)Bd->cap, Bd->slots, Bd->status, Bd->i, Bd->j};
+  return (Target){ENTRY_BOND, Bd->hist, Bd->n_hist, Bd->slots, Bd->status, Bd->i, Bd->j};
 }
 
 static void
@@ -155,11 +155,11 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
   b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;
   b->energy = energy;
 
-  gboolean wall = t->kind == ENTRY_WALL;
+  HdemBalls *B = &sim->balls;
   double *estore = t->kind == ENTRY_BOND ? &sums->bond_energy : &sums->energy;
   for (gsize c = 0; c < n; c++) {
     gint64 k = bb->entry[c];
-    for (guint f = 0; f < bb->n_hist; f++) t->hist[f * t->stride + k] = bb->hist_cols[f][c];
+    for (guint f = 0; f < bb->n_hist; f++) t->hist[k * t->stride + f] = bb->hist_cols[f][c];
     if (t->status) {
       t->status[k] = bb->status[c];
       if (bb->status[c]) sums->broken++;
@@ -169,21 +169,35 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
     /* n x F: the moment of F about ball i per unit lever arm */
     double nxF[3] = {nrm[1] * F[2] - nrm[2] * F[1], nrm[2] * F[0] - nrm[0] * F[2],
                      nrm[0] * F[1] - nrm[1] * F[0]};
-    double *s = t->slots + 9 * k;
     double li = bb->li[c], lj = bb->lj[c];
-    s[0] = F[0], s[1] = F[1], s[2] = F[2];
-    s[3] = li * nxF[0], s[4] = li * nxF[1], s[5] = li * nxF[2];
-    if (!wall) {
-      /* moment on j: (xc - xj) x (-F) = (-lj n) x (-F) = lj n x F */
-      s[6] = lj * nxF[0], s[7] = lj * nxF[1], s[8] = lj * nxF[2];
-    } else {
-      /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) + s[6..8];
-       * wall_loads() adds the first term */
-      s[6] = -s[3], s[7] = -s[4], s[8] = -s[5];
-    }
+    /* moment on i: (xc - xi) x F = li n x F; on j: (xc - xj) x (-F) = lj n x F */
+    double Ti[3] = {li * nxF[0], li * nxF[1], li * nxF[2]};
+    double Tj[3] = {lj * nxF[0], lj * nxF[1], lj * nxF[2]};
     if (moments) {
-      s[3] += mix[c], s[4] += miy[c], s[5] += miz[c];
-      s[6] += mjx[c], s[7] += mjy[c], s[8] += mjz[c];
+      Ti[0] += mix[c], Ti[1] += miy[c], Ti[2] += miz[c];
+      Tj[0] += mjx[c], Tj[1] += mjy[c], Tj[2] += mjz[c];
+    }
+    if (t->kind == ENTRY_BOND) {
+      double *s = t->slots + 9 * k;
+      s[0] = F[0], s[1] = F[1], s[2] = F[2];
+      s[3] = Ti[0], s[4] = Ti[1], s[5] = Ti[2];
+      s[6] = Tj[0], s[7] = Tj[1], s[8] = Tj[2];
+    } else {
+      /* pair and wall rows belong to this chunk: ball i takes its share now */
+      gint64 i = t->bi[k];
+      B->f[i][0] += F[0], B->f[i][1] += F[1], B->f[i][2] += F[2];
+      B->t[i][0] += Ti[0], B->t[i][1] += Ti[1], B->t[i][2] += Ti[2];
+      double *s = t->slots + 6 * k;
+      s[0] = F[0], s[1] = F[1], s[2] = F[2];
+      if (t->kind == ENTRY_PAIR) {
+        s[3] = Tj[0], s[4] = Tj[1], s[5] = Tj[2]; /* ball j gathers it */
+      } else {
+        /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) - li n x F + mj;
+         * wall_loads() adds the first term */
+        s[3] = Tj[0] - Ti[0] + (moments ? mix[c] : 0.0);
+        s[4] = Tj[1] - Ti[1] + (moments ? miy[c] : 0.0);
+        s[5] = Tj[2] - Ti[2] + (moments ? miz[c] : 0.0);
+      }
     }
     if (sim->want_energy) *estore += energy[c];
     sums->dissipation += b->dissipation[c];
@@ -221,12 +235,14 @@ neighbor_update(HdemSim *sim)
   return TRUE;
 }
 
+/* Pair and wall entries keep 6 doubles each (the force and the moment the
+ * other side takes). */
 static void
 ensure_slots(double **slots, gint64 *cap, gint64 need)
 {
   if (need <= *cap) return;
   *cap = MAX(need, *cap * 2);
-  *slots = g_renew(double, *slots, 9 * (gsize)*cap);
+  *slots = g_renew(double, *slots, 6 * (gsize)*cap);
 }
 
 static void
@@ -238,14 +254,32 @@ note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
   if (ratio > sim->max_overlap_warn) sums->over++;
 }
 
-/* Mass a model sees: a clump member moves with its clump; a ball with
- * prescribed velocity is infinitely heavy. */
-static inline double
-ball_mass(const HdemSim *sim, gint64 i)
+/* Refreshes the packed ball records. The mass a model sees: a clump member
+ * moves with its clump; a ball with prescribed velocity is infinitely heavy. */
+static void
+pack_balls(HdemSim *sim)
 {
-  const HdemBalls *B = &sim->balls;
-  if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) return INFINITY;
-  return B->clump[i] >= 0 ? sim->clumps.mass[B->clump[i]] : B->mass[i];
+  HdemBalls *B = &sim->balls;
+  if (B->n > sim->hot_cap) {
+    sim->hot_cap = MAX(B->n, 2 * sim->hot_cap);
+    g_free(sim->hot);
+    sim->hot = g_malloc_n((gsize)sim->hot_cap, sizeof(HdemHot));
+  }
+  HdemHot *hot = sim->hot;
+  const double *clump_mass = sim->clumps.mass;
+#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 16384)
+  for (gint64 i = 0; i < B->n; i++) {
+    HdemHot *h = &hot[i];
+    memcpy(h->x, B->x[i], sizeof h->x);
+    memcpy(h->v, B->v[i], sizeof h->v);
+    memcpy(h->w, B->w[i], sizeof h->w);
+    h->r = B->radius[i];
+    h->material = B->material[i];
+    h->clump = (int32_t)B->clump[i];
+    h->m = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY
+           : h->clump >= 0                        ? clump_mass[h->clump]
+                                                  : B->mass[i];
+  }
 }
 
 /* Appends one contact (entry k of the target; t = NULL: no history) to a
@@ -266,26 +300,25 @@ batch_push(HdemBatchBuf *bb, const Target *t, gint64 k, int32_t pair, const doub
   bb->wx[c] = w[0], bb->wy[c] = w[1], bb->wz[c] = w[2];
   bb->ri[c] = ri, bb->rj[c] = rj;
   bb->mass_i[c] = mi, bb->mass_j[c] = mj;
-  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = t ? t->hist[f * t->stride + k] : 0.0;
+  for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = t ? t->hist[k * t->stride + f] : 0.0;
 }
 
-/* Geometry of balls i and j at centre distance d along unit n (i -> j):
+/* Geometry of balls a and b at centre distance d along unit n (a -> b):
  * overlap, lever arms and relative velocities at the contact point. */
 static inline void
-pair_kinematics(const HdemBalls *B, gint64 i, gint64 j, const double n[3], double d,
-                double *overlap, double *li, double *lj, double v[3], double w[3])
+pair_kinematics(const HdemHot *a, const HdemHot *b, const double n[3], double d, double *overlap,
+                double *li, double *lj, double v[3], double w[3])
 {
-  double ri = B->radius[i], rj = B->radius[j];
-  *overlap = ri + rj - d;
-  *li = ri - 0.5 * *overlap;
-  *lj = rj - 0.5 * *overlap;
-  const double *wi = B->w[i], *wj = B->w[j];
+  *overlap = a->r + b->r - d;
+  *li = a->r - 0.5 * *overlap;
+  *lj = b->r - 0.5 * *overlap;
+  const double *wi = a->w, *wj = b->w;
   /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
   double wsx = *li * wi[0] + *lj * wj[0], wsy = *li * wi[1] + *lj * wj[1],
          wsz = *li * wi[2] + *lj * wj[2];
-  v[0] = B->v[i][0] - B->v[j][0] + wsy * n[2] - wsz * n[1];
-  v[1] = B->v[i][1] - B->v[j][1] + wsz * n[0] - wsx * n[2];
-  v[2] = B->v[i][2] - B->v[j][2] + wsx * n[1] - wsy * n[0];
+  v[0] = a->v[0] - b->v[0] + wsy * n[2] - wsz * n[1];
+  v[1] = a->v[1] - b->v[1] + wsz * n[0] - wsx * n[2];
+  v[2] = a->v[2] - b->v[2] + wsx * n[1] - wsy * n[0];
   w[0] = wi[0] - wj[0], w[1] = wi[1] - wj[1], w[2] = wi[2] - wj[2];
 }
 
@@ -305,62 +338,81 @@ flush_all(HdemSim *sim, int tid, guint first, guint last, const Target *t, Force
                 pass);
 }
 
-/* Ball-ball entries k0 .. k1-1, with thread tid's batches. */
+/* Forces on balls r0 .. r1-1 start from gravity. */
 static void
-pairs_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
+init_rows(HdemSim *sim, gint64 r0, gint64 r1)
 {
   HdemBalls *B = &sim->balls;
+  for (gint64 i = r0; i < r1; i++) {
+    double m = B->mass[i];
+    for (int k = 0; k < 3; k++) {
+      B->f[i][k] = m * sim->gravity[k];
+      B->t[i][k] = 0.0;
+    }
+  }
+}
+
+/* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches. */
+static void
+pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
+{
+  const HdemHot *hot = sim->hot;
   HdemPairList *L = &sim->nb.pairs;
   const Target t = pair_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
-  for (gint64 k = k0; k < k1; k++) {
-    gint64 i = L->i[k], j = L->j[k];
-    double dx = B->x[j][0] - B->x[i][0];
-    double dy = B->x[j][1] - B->x[i][1];
-    double dz = B->x[j][2] - B->x[i][2];
-    double ri = B->radius[i], rj = B->radius[j];
-    double d2 = dx * dx + dy * dy + dz * dz;
-    double rs = ri + rj;
-    /* members of one clump do not interact */
-    gboolean same_clump = B->clump[i] >= 0 && B->clump[i] == B->clump[j];
-    if (d2 >= rs * rs || same_clump) {
-      if (L->touching[k] && !pass->stiffness) {
-        L->touching[k] = 0;
-        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)f * L->cap + k] = 0.0;
+  if (!pass->stiffness) init_rows(sim, r0, r1);
+  for (gint64 i = r0; i < r1; i++) {
+    const HdemHot *a = &hot[i];
+    for (gint64 k = L->start[i]; k < L->start[i + 1]; k++) {
+      gint64 j = L->j[k];
+      const HdemHot *b = &hot[j];
+      double dx = b->x[0] - a->x[0];
+      double dy = b->x[1] - a->x[1];
+      double dz = b->x[2] - a->x[2];
+      double ri = a->r, rj = b->r;
+      double d2 = dx * dx + dy * dy + dz * dz;
+      double rs = ri + rj;
+      /* members of one clump do not interact */
+      gboolean same_clump = a->clump >= 0 && a->clump == b->clump;
+      if (d2 >= rs * rs || same_clump) {
+        if (L->touching[k] && !pass->stiffness) {
+          L->touching[k] = 0;
+          for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)k * L->n_hist + f] = 0.0;
+        }
+        continue;
       }
-      continue;
+      gint32 mi = a->material, mj = b->material;
+      gint16 model = sim->ball_model[mi * nmat + mj];
+      if (model < 0) {
+        sums->unmodelled = TRUE;
+        sums->unmodelled_a = mi;
+        sums->unmodelled_b = mj;
+        continue;
+      }
+      if (!pass->stiffness) L->touching[k] = 1;
+      double d = sqrt(d2);
+      double inv = d > 0.0 ? 1.0 / d : 0.0;
+      double n[3] = {dx * inv, dy * inv, dz * inv};
+      if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
+      double overlap, li, lj, v[3], w[3];
+      pair_kinematics(a, b, n, d, &overlap, &li, &lj, v, w);
+      HdemBatchBuf *bb = thread_batch(sim, tid, model);
+      batch_push(bb, &t, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj, a->m, b->m,
+                 li, lj);
+      if (!pass->stiffness) {
+        note_overlap(sim, sums, overlap, MIN(ri, rj));
+        sums->pair_contacts++;
+      }
+      if (bb->b.n == HDEM_BATCH)
+        batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
     }
-    gint32 mi = B->material[i], mj = B->material[j];
-    gint16 model = sim->ball_model[mi * nmat + mj];
-    if (model < 0) {
-      sums->unmodelled = TRUE;
-      sums->unmodelled_a = mi;
-      sums->unmodelled_b = mj;
-      continue;
-    }
-    if (!pass->stiffness) L->touching[k] = 1;
-    double d = sqrt(d2);
-    double inv = d > 0.0 ? 1.0 / d : 0.0;
-    double n[3] = {dx * inv, dy * inv, dz * inv};
-    if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
-    double overlap, li, lj, v[3], w[3];
-    pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
-    HdemBatchBuf *bb = thread_batch(sim, tid, model);
-    batch_push(bb, &t, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj,
-               ball_mass(sim, i), ball_mass(sim, j), li, lj);
-    if (!pass->stiffness) {
-      note_overlap(sim, sums, overlap, MIN(ri, rj));
-      sums->pair_contacts++;
-    }
-    if (bb->b.n == HDEM_BATCH)
-      batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
   flush_all(sim, tid, 0, sim->n_contact_models, &t, sums, pass);
 }
 
-/* Ball-wall entries k0 .. k1-1. */
+/* Ball-wall entries of rows r0 .. r1-1. */
 static void
-walls_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
+walls_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
 {
   HdemBalls *B = &sim->balls;
   HdemPairList *L = &sim->nb.walls;
@@ -368,7 +420,7 @@ walls_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
   const Target t = wall_target(sim);
   gint32 nmat = (gint32)sim->materials.n;
   const int32_t *prim_body = (const int32_t *)W->prim_body->data;
-  for (gint64 k = k0; k < k1; k++) {
+  for (gint64 k = L->start[r0]; k < L->start[r1]; k++) {
     gint64 i = L->i[k];
     gint32 p = L->j[k];
     const HdemPrimitive *prim = &g_array_index(W->prims, HdemPrimitive, p);
@@ -378,7 +430,7 @@ walls_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
     if (!hit || dist >= ri) {
       if (L->touching[k] && !pass->stiffness) {
         L->touching[k] = 0;
-        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)f * L->cap + k] = 0.0;
+        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)k * L->n_hist + f] = 0.0;
       }
       continue;
     }
@@ -403,8 +455,8 @@ walls_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
                    B->v[i][2] - vw[2] + li * (wi[0] * n[1] - wi[1] * n[0])};
     double w[3] = {wi[0] - body->w[0], wi[1] - body->w[1], wi[2] - body->w[2]};
     HdemBatchBuf *bb = thread_batch(sim, tid, model);
-    batch_push(bb, &t, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0,
-               ball_mass(sim, i), INFINITY, li, 0.0);
+    batch_push(bb, &t, k, sim->wall_pair[mi * nmat + mw], n, overlap, v, w, ri, 0.0, sim->hot[i].m,
+               INFINITY, li, 0.0);
     if (!pass->stiffness) note_overlap(sim, sums, overlap, ri);
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
@@ -429,11 +481,11 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
     double n[3] = {dx * inv, dy * inv, dz * inv};
     if (d == 0.0) n[2] = 1.0;
     double overlap, li, lj, v[3], w[3];
-    pair_kinematics(B, i, j, n, d, &overlap, &li, &lj, v, w);
+    pair_kinematics(&sim->hot[i], &sim->hot[j], n, d, &overlap, &li, &lj, v, w);
     gint16 model = Bd->type[k];
     HdemBatchBuf *bb = thread_batch(sim, tid, model);
-    batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], ball_mass(sim, i),
-               ball_mass(sim, j), li, lj);
+    batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], sim->hot[i].m,
+               sim->hot[j].m, li, lj);
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
@@ -465,17 +517,44 @@ sums_merge(ForceSums *total, const ForceSums *part)
   }
 }
 
-/* Runs a phase over n entries in chunks on the threads; the stiffness pass
- * adds into per-ball arrays and stays on one thread. */
-static void
-run_phase(HdemSim *sim, PhaseFn fn, gint64 n, ForceSums *total, const Pass *pass)
+/* Splits a list into chunks of whole rows of about CHUNK entries each:
+ * bounds[c] .. bounds[c+1] are the rows of chunk c. */
+static GArray *
+row_chunks(const HdemPairList *L, GArray *bounds)
 {
-  gint64 chunks = (n + CHUNK - 1) / CHUNK;
-  if (chunks == 0) return;
+  g_array_set_size(bounds, 0);
+  gint64 r = 0;
+  g_array_append_val(bounds, r);
+  for (gint64 row = 1; row <= L->n_rows; row++)
+    if (row == L->n_rows || L->start[row] - L->start[r] >= CHUNK) {
+      g_array_append_val(bounds, row);
+      r = row;
+    }
+  return bounds;
+}
+
+/* Fixed chunks of CHUNK entries (bonds). */
+static GArray *
+entry_chunks(gint64 n, GArray *bounds)
+{
+  g_array_set_size(bounds, 0);
+  for (gint64 k = 0; k < n; k += CHUNK) g_array_append_val(bounds, k);
+  g_array_append_val(bounds, n);
+  return bounds;
+}
+
+/* Runs a phase over the chunks in `bounds` on the threads; the stiffness
+ * pass adds into per-ball arrays and stays on one thread. */
+static void
+run_phase(HdemSim *sim, PhaseFn fn, const GArray *bounds, ForceSums *total, const Pass *pass)
+{
+  gint64 chunks = (gint64)bounds->len - 1;
+  const gint64 *b = (const gint64 *)bounds->data;
+  if (chunks <= 0) return;
   if (pass->stiffness || chunks == 1 || sim->threads == 1) {
     for (gint64 c = 0; c < chunks; c++) {
       ForceSums part = {0};
-      fn(sim, c * CHUNK, MIN(n, (c + 1) * CHUNK), 0, &part, pass);
+      fn(sim, b[c], b[c + 1], 0, &part, pass);
       sums_merge(total, &part);
     }
     return;
@@ -485,8 +564,7 @@ run_phase(HdemSim *sim, PhaseFn fn, gint64 n, ForceSums *total, const Pass *pass
   {
     int tid = hdem_thread_id();
 #pragma omp for schedule(dynamic, 1)
-    for (gint64 c = 0; c < chunks; c++)
-      fn(sim, c * CHUNK, MIN(n, (c + 1) * CHUNK), tid, &part[c], pass);
+    for (gint64 c = 0; c < chunks; c++) fn(sim, b[c], b[c + 1], tid, &part[c], pass);
   }
   for (gint64 c = 0; c < chunks; c++) sums_merge(total, &part[c]);
   g_free(part);
@@ -509,16 +587,16 @@ wall_loads(HdemSim *sim)
     if (!L->touching[k]) continue;
     gint64 i = L->i[k];
     HdemWall *body = hdem_walls_body(W, prim_body[L->j[k]]);
-    const double *s = sim->wall_f + 9 * k;
+    const double *s = sim->wall_f + 6 * k;
     double r[3];
     for (int a = 0; a < 3; a++) r[a] = B->x[i][a] - (body->pivot0[a] + body->d[a]);
     double Fw[3] = {-s[0], -s[1], -s[2]};
     body->force[0] += Fw[0];
     body->force[1] += Fw[1];
     body->force[2] += Fw[2];
-    body->torque[0] += r[1] * Fw[2] - r[2] * Fw[1] + s[6];
-    body->torque[1] += r[2] * Fw[0] - r[0] * Fw[2] + s[7];
-    body->torque[2] += r[0] * Fw[1] - r[1] * Fw[0] + s[8];
+    body->torque[0] += r[1] * Fw[2] - r[2] * Fw[1] + s[3];
+    body->torque[1] += r[2] * Fw[0] - r[0] * Fw[2] + s[4];
+    body->torque[2] += r[0] * Fw[1] - r[1] * Fw[0] + s[5];
   }
   for (guint b = 0; b < W->bodies->len; b++) {
     HdemWall *body = hdem_walls_body(W, (gint32)b);
@@ -528,38 +606,27 @@ wall_loads(HdemSim *sim)
   }
 }
 
-/* Sums every ball's slots in list order, adds gravity; then sums clump
- * members into their clumps. */
+/* Completes every ball's force: gravity, its own rows and its wall contacts
+ * are in already (the chunk of its rows added them in entry order); here
+ * come its column entries and bonds, in list order. Then clump members are
+ * summed into their clumps. */
 static void
 gather(HdemSim *sim)
 {
   HdemBalls *B = &sim->balls;
-  const HdemPairList *P = &sim->nb.pairs, *L = &sim->nb.walls;
+  const HdemPairList *P = &sim->nb.pairs;
   HdemBonds *Bd = &sim->bonds;
   hdem_bonds_index(Bd, B->n);
-  const double *pf = sim->pair_f, *wf = sim->wall_f, *bf = Bd->slots;
+  const double *pf = sim->pair_f, *bf = Bd->slots;
 #pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 4096)
   for (gint64 i = 0; i < B->n; i++) {
-    double m = B->mass[i];
-    double f0 = m * sim->gravity[0], f1 = m * sim->gravity[1], f2 = m * sim->gravity[2];
-    double t0 = 0.0, t1 = 0.0, t2 = 0.0;
-    for (gint64 k = P->start[i]; k < P->start[i + 1]; k++) {
-      if (!P->touching[k]) continue;
-      const double *s = pf + 9 * k;
-      f0 += s[0], f1 += s[1], f2 += s[2];
-      t0 += s[3], t1 += s[4], t2 += s[5];
-    }
+    double f0 = B->f[i][0], f1 = B->f[i][1], f2 = B->f[i][2];
+    double t0 = B->t[i][0], t1 = B->t[i][1], t2 = B->t[i][2];
     for (gint64 c = P->cstart[i]; c < P->cstart[i + 1]; c++) {
       gint64 k = P->col[c];
       if (!P->touching[k]) continue;
-      const double *s = pf + 9 * k;
+      const double *s = pf + 6 * k;
       f0 -= s[0], f1 -= s[1], f2 -= s[2];
-      t0 += s[6], t1 += s[7], t2 += s[8];
-    }
-    for (gint64 k = L->start[i]; k < L->start[i + 1]; k++) {
-      if (!L->touching[k]) continue;
-      const double *s = wf + 9 * k;
-      f0 += s[0], f1 += s[1], f2 += s[2];
       t0 += s[3], t1 += s[4], t2 += s[5];
     }
     for (gint64 r = Bd->start[i]; r < Bd->start[i + 1]; r++) {
@@ -607,12 +674,16 @@ hdem_sim_forces(HdemSim *sim, GError **error)
     sim->dt_stale = TRUE;
   ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
+  row_chunks(&sim->nb.pairs, sim->chunks_pairs);
+  row_chunks(&sim->nb.walls, sim->chunks_walls);
+  entry_chunks(sim->bonds.n, sim->chunks_bonds);
+  pack_balls(sim);
 
   ForceSums sums = {0};
   const Pass pass = {FALSE, NULL, NULL};
-  run_phase(sim, pairs_phase, sim->nb.pairs.n, &sums, &pass);
-  run_phase(sim, walls_phase, sim->nb.walls.n, &sums, &pass);
-  run_phase(sim, bonds_phase, sim->bonds.n, &sums, &pass);
+  run_phase(sim, pairs_phase, sim->chunks_pairs, &sums, &pass);
+  run_phase(sim, walls_phase, sim->chunks_walls, &sums, &pass);
+  run_phase(sim, bonds_phase, sim->chunks_bonds, &sums, &pass);
   if (sums.broken) {
     /* a bond that breaks in this step has already stopped acting */
     hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
@@ -688,11 +759,12 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return -1.0;
   neighbor_update(sim);
   HdemBalls *B = &sim->balls;
+  pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  run_phase(sim, pairs_phase, sim->nb.pairs.n, &sums, &pass);
-  run_phase(sim, walls_phase, sim->nb.walls.n, &sums, &pass);
-  run_phase(sim, bonds_phase, sim->bonds.n, &sums, &pass);
+  run_phase(sim, pairs_phase, row_chunks(&sim->nb.pairs, sim->chunks_pairs), &sums, &pass);
+  run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, sim->chunks_walls), &sums, &pass);
+  run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {
     if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) continue;

@@ -119,8 +119,8 @@ pairlist_install(HdemPairList *l, gint64 n_rows, GArray *row_len, GArray *partne
     nl.touching[e] = 1;
     const gboolean *flip = swapped && flip_fn ? flip_fn(flip_data, ni, nj) : NULL;
     for (guint f = 0; f < nl.n_hist; f++) {
-      double h = old.hist[(gsize)f * old.cap + k];
-      nl.hist[(gsize)f * nl.cap + e] = (flip && flip[f]) ? -h : h;
+      double h = old.hist[(gsize)k * old.n_hist + f];
+      nl.hist[(gsize)e * nl.n_hist + f] = (flip && flip[f]) ? -h : h;
     }
   }
 

@@ -8,7 +8,7 @@
  * whatever the number of threads. Ball-wall candidates use the same CSR
  * layout per ball over wall primitives.
  *
- * History lives in columns: hist[f * cap + k] is field f of pair k. When a
+ * History lives entry by entry: hist[k * n_hist + f] is field f of entry k. When a
  * pair stops touching its history is zeroed, so a pair that touches again
  * starts afresh. */
 #pragma once
@@ -28,7 +28,7 @@ typedef struct {
   int32_t *j;        /* partner: ball index (pairs) or primitive index (walls) */
   int32_t *i;        /* row of each entry (derived, for loops over entries) */
   guint n_hist;      /* history columns */
-  double *hist;      /* n_hist columns of length cap */
+  double *hist; /* n_hist values per entry: hist[k * n_hist + f] */
   uint8_t *touching; /* 1 while the pair is in contact */
   /* transposed index (ball-ball only): col[cstart[b] .. cstart[b+1]) are the
    * entries whose j == b, in increasing entry order */

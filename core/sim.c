@@ -78,6 +78,9 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   g_array_set_clear_func(sim->results, result_clear);
   sim->warnings = g_ptr_array_new_with_free_func(g_free);
   sim->owned = g_ptr_array_new_with_free_func(g_free);
+  sim->chunks_pairs = g_array_new(FALSE, FALSE, sizeof(gint64));
+  sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
+  sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
   return sim;
 }
 
@@ -99,6 +102,9 @@ hdem_sim_free(HdemSim *sim)
   g_array_free(sim->results, TRUE);
   g_ptr_array_free(sim->warnings, TRUE);
   g_ptr_array_free(sim->owned, TRUE);
+  g_array_free(sim->chunks_pairs, TRUE);
+  g_array_free(sim->chunks_walls, TRUE);
+  g_array_free(sim->chunks_bonds, TRUE);
   hdem_neighbor_clear(&sim->nb);
   hdem_bonds_clear(&sim->bonds);
   hdem_clumps_clear(&sim->clumps);
@@ -112,6 +118,7 @@ hdem_sim_free(HdemSim *sim)
   g_free(sim->ball_material);
   g_free(sim->wall_material);
   g_free(sim->pair_f);
+  g_free(sim->hot);
   g_free(sim->wall_f);
   g_free(sim->remap);
   g_free(sim->stop_reason);

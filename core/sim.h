@@ -21,6 +21,19 @@ G_BEGIN_DECLS
 #define HDEM_BATCH       256 /* contacts per model call */
 #define HDEM_MAX_HISTORY 64  /* history fields per contact */
 
+/* What the contact loops read of a ball, packed in one record so a
+ * neighbour costs one or two cache lines instead of one per array. Rebuilt
+ * from the ball store before every force evaluation. */
+typedef struct {
+  double x[3];      /* position (m) */
+  double r;         /* radius (m) */
+  double v[3];      /* velocity (m/s) */
+  double m;         /* mass a model sees (kg): INFINITY if prescribed, the clump's if a member */
+  double w[3];      /* angular velocity (rad/s) */
+  int32_t material; /* material index */
+  int32_t clump;    /* clump index, -1 for none */
+} HdemHot;
+
 /* One contact-model instance: a `contacts:` entry or a `bonds:` type. */
 typedef struct {
   const HdemContactModelClass *cls;
@@ -129,9 +142,13 @@ struct HdemSim {
   gboolean pairs_dirty;    /* a new material appeared: pair tables need updating */
 
   /* per-entry results of the force phase */
-  double *pair_f; /* 9 per ball-ball entry: F on i, moment on i, moment on j */
-  double *wall_f; /* 9 per ball-wall entry: F on ball, moment on ball, F.v power */
+  double *pair_f;              /* 6 per ball-ball entry: F on i, moment on j */
+  double *wall_f;              /* 6 per ball-wall entry: F on the ball, moment on the wall
+                                  beyond (x_ball - pivot) x (-F) */
+  GArray *chunks_pairs, *chunks_walls, *chunks_bonds; /* gint64: chunk bounds (rows or bonds) */
   gint64 pair_f_cap, wall_f_cap;
+  HdemHot *hot;                /* packed copy of the balls for the contact loops */
+  gint64 hot_cap;
   HdemBatchBuf **batch; /* one per model (thread 0) */
 
   /* machine */

@@ -110,8 +110,8 @@ test_history_carry_over(void)
   /* tag every pair: history = (id_i, id_j), all touching */
   for (gint64 e = 0; e < nb.pairs.n; e++) {
     nb.pairs.touching[e] = 1;
-    nb.pairs.hist[e] = (double)b.id[nb.pairs.i[e]];
-    nb.pairs.hist[nb.pairs.cap + e] = (double)b.id[nb.pairs.j[e]];
+    nb.pairs.hist[2 * e] = (double)b.id[nb.pairs.i[e]];
+    nb.pairs.hist[2 * e + 1] = (double)b.id[nb.pairs.j[e]];
   }
   gint64 before = nb.pairs.n;
   /* remove every third ball */
@@ -128,8 +128,8 @@ test_history_carry_over(void)
   for (gint64 e = 0; e < nb.pairs.n; e++) {
     if (!nb.pairs.touching[e]) continue;
     carried++;
-    g_assert_cmpfloat(nb.pairs.hist[e], ==, (double)b.id[nb.pairs.i[e]]);
-    g_assert_cmpfloat(nb.pairs.hist[nb.pairs.cap + e], ==, (double)b.id[nb.pairs.j[e]]);
+    g_assert_cmpfloat(nb.pairs.hist[2 * e], ==, (double)b.id[nb.pairs.i[e]]);
+    g_assert_cmpfloat(nb.pairs.hist[2 * e + 1], ==, (double)b.id[nb.pairs.j[e]]);
   }
   g_assert_cmpint(carried, ==,
                   nb.pairs.n); /* nobody moved: every surviving pair kept its history */
