@@ -20,7 +20,8 @@ cc = meson.get_compiler('c')
 if get_option('native')
   add_project_arguments('-march=native', language : 'c')
 endif
-add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-initializers', language : 'c')
+add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-initializers',
+  language : 'c')
 
 glib = dependency('glib-2.0', version : '>= 2.66')
 yaml = dependency('yaml-0.1')

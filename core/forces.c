@@ -365,6 +365,8 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
     const HdemHot *a = &hot[i];
     for (gint64 k = L->start[i]; k < L->start[i + 1]; k++) {
       gint64 j = L->j[k];
+      /* the partners are scattered in memory: fetch a few entries ahead */
+      if (k + 16 < L->n) __builtin_prefetch(&hot[L->j[k + 16]]);
       const HdemHot *b = &hot[j];
       double dx = b->x[0] - a->x[0];
       double dy = b->x[1] - a->x[1];

@@ -289,75 +289,102 @@ fail:
 
 /* ---------------- forces ---------------- */
 
-/* Reduced mass; a wall or a fixed ball (INFINITY) leaves the other's mass. */
+/* Reduced mass 1 / (1/mi + 1/mj): a wall or a fixed ball (INFINITY) leaves
+ * the other's mass; two fixed balls give INFINITY, handled by the caller. */
 static inline double
 reduced_mass(double mi, double mj)
 {
-  if (isinf(mi)) return isinf(mj) ? 0.0 : mj;
-  if (isinf(mj)) return mi;
-  return mi * mj / (mi + mj);
+  return 1.0 / (1.0 / mi + 1.0 / mj);
 }
 
 /* R* = ri rj / (ri + rj); a wall (rj = 0) is flat: R* = ri. */
 static inline double
 reduced_radius(double ri, double rj)
 {
-  return rj > 0.0 ? ri * rj / (ri + rj) : ri;
+  double r = ri * rj / (ri + rj); /* computed either way: a select vectorises, a branch does not */
+  return rj > 0.0 ? r : ri;
+}
+
+/* The contact loop, written without branches (selects only) so that the
+ * compiler vectorises it; `lost` and `energy` are constants at each call, so
+ * every variant gets its own loop. */
+static inline __attribute__((always_inline)) void
+hertz_kernel(const Hertz *self, const HdemContactBatch *b, const int lost, const int energy)
+{
+  /* the arrays of a batch never overlap: restrict and ivdep tell the vectoriser */
+  double *restrict hx = b->history[0], *restrict hy = b->history[1], *restrict hz = b->history[2];
+  const double *restrict bnx = b->nx, *restrict bny = b->ny, *restrict bnz = b->nz;
+  const double *restrict bvx = b->vx, *restrict bvy = b->vy, *restrict bvz = b->vz;
+  const double *restrict ov = b->overlap, *restrict ri = b->ri, *restrict rj = b->rj;
+  const double *restrict mi = b->mass_i, *restrict mj = b->mass_j;
+  const int32_t *restrict pair = b->pair;
+  double *restrict fx = b->fx, *restrict fy = b->fy, *restrict fz = b->fz;
+  double *restrict e_out = b->energy, *restrict lost_out = b->dissipation;
+  const HertzPair *restrict pairs = self->pairs;
+  const double dt = b->dt;
+  const size_t n = b->n;
+  const double sqrt_10_3 = 1.8257418583505538; /* sqrt(10/3) = 2 sqrt(5/6) */
+#pragma GCC ivdep
+  for (size_t c = 0; c < n; c++) {
+    const HertzPair *q = &pairs[pair[c]];
+    double nx = bnx[c], ny = bny[c], nz = bnz[c];
+    double d = ov[c] > 0.0 ? ov[c] : 0.0;
+    double srd = sqrt(reduced_radius(ri[c], rj[c]) * d); /* sqrt(R* delta) */
+    double fn = q->cn * srd * d;                         /* elastic normal force */
+    double sn = 1.5 * q->cn * srd;                       /* dFn/ddelta */
+    double kt = q->ct * srd;
+    double vx = bvx[c], vy = bvy[c], vz = bvz[c];
+    double vn = vx * nx + vy * ny + vz * nz;
+    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+
+    /* rotate the stored shear force into the current tangent plane, keeping its size */
+    double sx = hx[c], sy = hy[c], sz = hz[c];
+    double old2 = sx * sx + sy * sy + sz * sz;
+    double sdn = sx * nx + sy * ny + sz * nz;
+    sx -= sdn * nx, sy -= sdn * ny, sz -= sdn * nz;
+    double new2 = sx * sx + sy * sy + sz * sz;
+    double turn = sqrt(old2 / (new2 > 0.0 ? new2 : 1.0));
+    turn = new2 > 0.0 ? turn : 1.0;
+    sx = sx * turn - kt * tx * dt;
+    sy = sy * turn - kt * ty * dt;
+    sz = sz * turn - kt * tz * dt;
+
+    double m = reduced_mass(mi[c], mj[c]);
+    m = m < INFINITY ? m : 0.0; /* two fixed balls: no dashpot */
+    double cn = sqrt_10_3 * q->damp * sqrt(sn * m), cs = sqrt_10_3 * q->damp * sqrt(kt * m);
+    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
+    double s = sqrt(s2);
+    double kts = kt > 0.0 ? kt : 1.0;
+    /* slipping: cut to the Coulomb limit; the shear dashpot acts only while stuck */
+    double ratio = cap / (s > 0.0 ? s : 1.0), work = cap * (s - cap) / kts;
+    double scale = s2 > cap * cap ? ratio : 1.0;
+    double slip_work = (s2 > cap * cap) & (kt > 0.0) ? work : 0.0;
+    double csd = s2 > cap * cap ? 0.0 : cs;
+    double s2e = s2 > cap * cap ? cap * cap : s2;
+    sx *= scale, sy *= scale, sz *= scale;
+    hx[c] = sx, hy[c] = sy, hz[c] = sz;
+    double fnt = fn + cn * vn; /* total normal force pushing i away from j (may be < 0) */
+    fx[c] = -fnt * nx + sx - csd * tx;
+    fy[c] = -fnt * ny + sy - csd * ty;
+    fz[c] = -fnt * nz + sz - csd * tz;
+    if (lost) lost_out[c] = (cn * vn * vn + csd * (tx * tx + ty * ty + tz * tz)) * dt + slip_work;
+    double spring = 0.5 * s2e / kts;
+    if (energy) e_out[c] = 0.4 * fn * d + (kt > 0.0 ? spring : 0.0);
+  }
 }
 
 static void
 hertz_compute(void *data, const HdemContactBatch *b)
 {
   const Hertz *self = data;
-  const double sqrt_10_3 = 1.8257418583505538; /* sqrt(10/3) = 2 sqrt(5/6) */
-  double *hx = b->history[0], *hy = b->history[1], *hz = b->history[2];
-  for (size_t c = 0; c < b->n; c++) {
-    const HertzPair *q = &self->pairs[b->pair[c]];
-    double nx = b->nx[c], ny = b->ny[c], nz = b->nz[c];
-    double d = b->overlap[c] > 0.0 ? b->overlap[c] : 0.0;
-    double srd = sqrt(reduced_radius(b->ri[c], b->rj[c]) * d); /* sqrt(R* delta) */
-    double fn = q->cn * srd * d;                               /* elastic normal force */
-    double sn = 1.5 * q->cn * srd;                             /* dFn/ddelta */
-    double kt = q->ct * srd;
-    double vx = b->vx[c], vy = b->vy[c], vz = b->vz[c];
-    double vn = vx * nx + vy * ny + vz * nz;
-    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
-
-    /* rotate the stored shear force into the current tangent plane */
-    double sx = hx[c], sy = hy[c], sz = hz[c];
-    double old2 = sx * sx + sy * sy + sz * sz;
-    double sdn = sx * nx + sy * ny + sz * nz;
-    sx -= sdn * nx, sy -= sdn * ny, sz -= sdn * nz;
-    double new2 = sx * sx + sy * sy + sz * sz;
-    if (new2 > 0.0) {
-      double r = sqrt(old2 / new2);
-      sx *= r, sy *= r, sz *= r;
-    }
-    double dt = b->dt;
-    sx -= kt * tx * dt, sy -= kt * ty * dt, sz -= kt * tz * dt;
-
-    double m = reduced_mass(b->mass_i[c], b->mass_j[c]);
-    double cn = sqrt_10_3 * q->damp * sqrt(sn * m), cs = sqrt_10_3 * q->damp * sqrt(kt * m);
-    double lost = cn * vn * vn * dt;
-    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
-    double dx = 0, dy = 0, dz = 0; /* shear dashpot force */
-    if (s2 > cap * cap) {
-      double s = sqrt(s2), r = cap / s;
-      if (kt > 0.0) lost += cap * (s - cap) / kt; /* work of the slip increment */
-      sx *= r, sy *= r, sz *= r;
-      s2 = cap * cap;
-    } else {
-      dx = -cs * tx, dy = -cs * ty, dz = -cs * tz;
-      lost += cs * (tx * tx + ty * ty + tz * tz) * dt;
-    }
-    hx[c] = sx, hy[c] = sy, hz[c] = sz;
-    double fnt = fn + cn * vn; /* total normal force pushing i away from j (may be < 0) */
-    b->fx[c] = -fnt * nx + sx + dx;
-    b->fy[c] = -fnt * ny + sy + dy;
-    b->fz[c] = -fnt * nz + sz + dz;
-    if (b->dissipation) b->dissipation[c] = lost;
-    if (b->energy) b->energy[c] = 0.4 * fn * d + (kt > 0.0 ? 0.5 * s2 / kt : 0.0);
-  }
+  if (b->dissipation && b->energy)
+    hertz_kernel(self, b, 1, 1);
+  else if (b->dissipation)
+    hertz_kernel(self, b, 1, 0);
+  else if (b->energy)
+    hertz_kernel(self, b, 0, 1);
+  else
+    hertz_kernel(self, b, 0, 0);
 }
 
 /* Rayleigh time of a ball: pi r sqrt(rho / G) / (0.1631 nu + 0.8766). */
