@@ -584,6 +584,7 @@ wall_loads(HdemSim *sim)
     HdemWall *body = hdem_walls_body(W, (gint32)b);
     memset(body->force, 0, sizeof body->force);
     memset(body->torque, 0, sizeof body->torque);
+    body->contacts = 0;
   }
   for (gint64 k = 0; k < L->n; k++) {
     if (!L->touching[k]) continue;
@@ -593,6 +594,7 @@ wall_loads(HdemSim *sim)
     double r[3];
     for (int a = 0; a < 3; a++) r[a] = B->x[i][a] - (body->pivot0[a] + body->d[a]);
     double Fw[3] = {-s[0], -s[1], -s[2]};
+    body->contacts++;
     body->force[0] += Fw[0];
     body->force[1] += Fw[1];
     body->force[2] += Fw[2];

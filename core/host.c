@@ -552,6 +552,41 @@ clump_release(HdemSim *sim, int64_t clump, int32_t type, double gap)
   return HDEM_ERROR;
 }
 
+static double
+coordination(HdemSim *sim)
+{
+  return sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0;
+}
+
+static int
+linear_fit(const double *x, const double *y, size_t n, int through_origin, double *a, double *b,
+           double *r2)
+{
+  if (n < 2) return HDEM_ERROR;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t k = 0; k < n; k++) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
+  double slope, icpt;
+  if (through_origin) {
+    if (sxx == 0) return HDEM_ERROR;
+    slope = sxy / sxx, icpt = 0.0;
+  } else {
+    double det = n * sxx - sx * sx;
+    if (det == 0) return HDEM_ERROR;
+    slope = (n * sxy - sx * sy) / det;
+    icpt = (sy - slope * sx) / n;
+  }
+  double mean = sy / n, res = 0, tot = 0;
+  for (size_t k = 0; k < n; k++) {
+    double e = y[k] - (icpt + slope * x[k]);
+    res += e * e;
+    tot += (y[k] - mean) * (y[k] - mean);
+  }
+  if (a) *a = icpt;
+  if (b) *b = slope;
+  if (r2) *r2 = tot > 0 ? 1.0 - res / tot : 1.0;
+  return HDEM_OK;
+}
+
 /* ---------------- the table ---------------- */
 
 static const HdemHost host_table = {
@@ -611,6 +646,8 @@ static const HdemHost host_table = {
     .place = place,
     .clump_count = clump_count,
     .clump_release = clump_release,
+    .coordination = coordination,
+    .linear_fit = linear_fit,
     .random_uniform = random_uniform,
     .sweep_size = hdem_sweep_size,
     .sweep_param = hdem_sweep_param,

@@ -1,6 +1,7 @@
 core_sources = files(
   'balls.c',
   'bonds.c',
+  'calibrate.c',
   'clumps.c',
   'cluster.c',
   'config.c',

@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 #include <stdarg.h>
+#include <math.h>
 #include <string.h>
 
 #define HISTORY_CHUNK_ROWS 1024
@@ -547,5 +548,72 @@ hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gsize n_col
     ok = write_dataset(res, group, path, names[c], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, FALSE, n_rows,
                        columns[c], error);
   H5Gclose(group);
+  return ok;
+}
+
+typedef struct {
+  hid_t group;
+  HdemSummaryFn fn;
+  void *data;
+} SummaryRead;
+
+static herr_t
+summary_attr_cb(hid_t loc, const char *name, const H5A_info_t *info, void *op)
+{
+  (void)info;
+  SummaryRead *r = op;
+  if (g_str_has_suffix(name, ".unit")) return 0;
+  hid_t attr = H5Aopen(loc, name, H5P_DEFAULT);
+  if (attr < 0) return -1;
+  double value = NAN;
+  herr_t st = H5Aread(attr, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attr);
+  if (st < 0) return -1;
+  char *unit_name = g_strconcat(name, ".unit", NULL);
+  char *unit = NULL;
+  if (H5Aexists(loc, unit_name) > 0) {
+    hid_t ua = H5Aopen(loc, unit_name, H5P_DEFAULT);
+    hid_t type = H5Aget_type(ua);
+    if (H5Tis_variable_str(type) > 0) {
+      char *s = NULL;
+      hid_t mem = H5Tcopy(H5T_C_S1);
+      H5Tset_size(mem, H5T_VARIABLE);
+      H5Tset_cset(mem, H5T_CSET_UTF8);
+      if (H5Aread(ua, mem, &s) >= 0 && s) {
+        unit = g_strdup(s);
+        H5free_memory(s);
+      }
+      H5Tclose(mem);
+    }
+    H5Tclose(type);
+    H5Aclose(ua);
+  }
+  r->fn(r->data, name, value, unit ? unit : "1");
+  g_free(unit);
+  g_free(unit_name);
+  return 0;
+}
+
+gboolean
+hdem_results_read_summary(const char *path, HdemSummaryFn fn, void *data, GError **error)
+{
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) {
+    g_set_error(error, HDEM_RESULTS_ERROR, HDEM_RESULTS_ERROR_HDF5, "%s: cannot open", path);
+    return FALSE;
+  }
+  hid_t group = H5Gopen2(file, "/summary", H5P_DEFAULT);
+  gboolean ok = group >= 0;
+  if (ok) {
+    SummaryRead r = {group, fn, data};
+    hsize_t idx = 0;
+    ok = H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, &idx, summary_attr_cb, &r) >= 0;
+    H5Gclose(group);
+  }
+  H5Fclose(file);
+  if (!ok)
+    g_set_error(error, HDEM_RESULTS_ERROR, HDEM_RESULTS_ERROR_HDF5, "%s: cannot read /summary",
+                path);
   return ok;
 }

@@ -98,4 +98,8 @@ gboolean hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gs
 
 gboolean hdem_results_flush(HdemResults *res, GError **error);
 
+/* Reads the /summary attributes of a finished results.h5: fn(name, value, unit) each. */
+typedef void (*HdemSummaryFn)(void *data, const char *name, double value, const char *unit);
+gboolean hdem_results_read_summary(const char *path, HdemSummaryFn fn, void *data, GError **error);
+
 G_END_DECLS

@@ -5,14 +5,18 @@
 #include <stdio.h>
 #include <string.h>
 #include <errno.h>
+#include <glib/gstdio.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include "calibrate.h"
 #include "experiment.h"
 #include "host.h"
 #include "json.h"
 #include "sampler.h"
 #include "summary.h"
 #include "sweep.h"
+#include "threads.h"
 
 HdemRegistry *
 hdem_registry_for(const HdemNode *root, const char *path, const char *plugin_path, GError **error)
@@ -74,12 +78,14 @@ validate_members(const GPtrArray *members, const HdemRunOptions *opt, const Hdem
 typedef struct {
   HdemNode *root;
   HdemRegistry *reg;
-  GPtrArray *members; /* HdemSweepMember * */
+  GPtrArray *members;  /* HdemSweepMember * */
+  HdemCalibration cal; /* `calibrate:` (parameter NULL when absent) */
 } Prepared;
 
 static void
 prepared_clear(Prepared *p)
 {
+  hdem_calibration_clear(&p->cal);
   if (p->members) g_ptr_array_free(p->members, TRUE);
   hdem_registry_free(p->reg);
   hdem_node_free(p->root);
@@ -91,6 +97,12 @@ prepare(const HdemRunOptions *opt, Prepared *p)
   memset(p, 0, sizeof *p);
   if (!(p->root = load_config(opt))) return FALSE;
   GError *e = NULL;
+  if (!hdem_calibration_read(p->root, &p->cal, &e)) {
+    g_printerr("%s\n", e->message);
+    g_error_free(e);
+    prepared_clear(p);
+    return FALSE;
+  }
   p->reg = hdem_registry_for(p->root, opt->config_path, opt->plugin_path, &e);
   if (p->reg) p->members = hdem_sweep_expand(p->root, &e);
   if (!p->members || !validate_members(p->members, opt, p->reg)) {
@@ -303,90 +315,358 @@ member_dir(const char *base, guint index, guint count)
   return g_build_filename(base, name, NULL);
 }
 
+/* Sets up and runs one member in `dir`; returns its status and, in *sim_out,
+ * the finished simulation (NULL when the setup failed). */
+static const char *
+run_member(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMember *mem,
+           const char *dir, gboolean show_progress, char **error, HdemSim **sim_out)
+{
+  GError *e = NULL;
+  HdemSim *sim =
+      hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, TRUE, &e);
+  *sim_out = sim;
+  if (!sim) {
+    g_printerr("%s\n", e->message);
+    *error = g_strdup(e->message);
+    g_error_free(e);
+    return "failed";
+  }
+  const char *status = run_sim(sim, dir, show_progress, error);
+  if (*error)
+    g_printerr("hempdem: %s: run failed: %s\n", dir, *error);
+  else if (!opt->quiet)
+    g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
+               sim->step, sim->time, dir);
+  return status;
+}
+
+static void
+add_result(void *data, const char *name, double value, const char *unit)
+{
+  HdemResult r = {g_strdup(name), g_strdup(unit), value};
+  g_array_append_val((GArray *)data, r);
+}
+
+/* A member run by a child process: the child leaves its status and error in
+ * DIR/.status, its results in DIR/results.h5. */
+static void
+collect_child(HdemSweep *sweep, const HdemSweepMember *mem, const char *dir, int wait_status)
+{
+  char *path = g_build_filename(dir, ".status", NULL), *text = NULL;
+  g_file_get_contents(path, &text, NULL, NULL);
+  g_remove(path);
+  g_free(path);
+  const char *status = "failed";
+  char *error = NULL;
+  if (text && g_str_has_prefix(text, "completed")) status = "completed";
+  if (text && strchr(text, '\n') && strchr(text, '\n')[1]) error = g_strdup(strchr(text, '\n') + 1);
+  if (!text)
+    error = g_strdup_printf("the process of this member ended without a status (wait status %d)",
+                            wait_status);
+  GArray *results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
+  char *h5 = g_build_filename(dir, "results.h5", NULL);
+  if (strcmp(status, "completed") == 0) hdem_results_read_summary(h5, add_result, results, NULL);
+  g_free(h5);
+  char *leaf = g_path_get_basename(dir);
+  hdem_sweep_add_results(sweep, mem, leaf, status, error, results);
+  g_free(leaf);
+  for (guint k = 0; k < results->len; k++) {
+    g_free(g_array_index(results, HdemResult, k).name);
+    g_free(g_array_index(results, HdemResult, k).unit);
+  }
+  g_array_free(results, TRUE);
+  g_free(error);
+  g_free(text);
+}
+
+/* Runs members[0..n) into dirs[0..n), `jobs` at a time as separate
+ * processes when jobs > 1 (always as processes when `fork_always`, so a
+ * parent that forks again never has OpenMP threads). Returns FALSE when a
+ * member failed. */
+static gboolean
+run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray *members,
+            char **dirs, int jobs, gboolean fork_always, HdemSweep *sweep)
+{
+  guint n = members->len;
+  gboolean ok = TRUE;
+  if (jobs <= 1 || (n == 1 && !fork_always)) {
+    gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
+    for (guint m = 0; m < n; m++) {
+      const HdemSweepMember *mem = g_ptr_array_index(members, m);
+      char *dir = g_strdup(dirs[m]), *error = NULL;
+      if (!opt->quiet && n > 1) g_printerr("hempdem: member %u of %u -> %s\n", m + 1, n, dir);
+      HdemSim *sim = NULL;
+      const char *status = run_member(opt, reg, mem, dir, show_progress, &error, &sim);
+      char *leaf = g_path_get_basename(dir);
+      hdem_sweep_add(sweep, mem, n > 1 ? leaf : ".", status, error, sim);
+      ok &= strcmp(status, "completed") == 0;
+      g_free(leaf);
+      g_free(error);
+      g_free(dir);
+      hdem_sim_free(sim);
+    }
+    return ok;
+  }
+  /* members as child processes, each with its share of the threads */
+  int per_job = MAX(1, hdem_default_threads() / jobs);
+  GPid *pids = g_new0(GPid, n);
+  guint next = 0, running = 0, done = 0;
+  int *wait_status = g_new0(int, n);
+  fflush(NULL);
+  while (done < n) {
+    while (running < (guint)jobs && next < n) {
+      char *dir = g_strdup(dirs[next]);
+      pid_t pid = fork();
+      if (pid == 0) {
+        hdem_set_default_threads(per_job);
+        char *error = NULL;
+        HdemSim *sim = NULL;
+        HdemRunOptions quiet = *opt;
+        quiet.quiet = TRUE;
+        g_mkdir_with_parents(dir, 0755);
+        const char *status =
+            run_member(&quiet, reg, g_ptr_array_index(members, next), dir, FALSE, &error, &sim);
+        char *path = g_build_filename(dir, ".status", NULL);
+        char *text = g_strdup_printf("%s\n%s", status, error ? error : "");
+        g_file_set_contents(path, text, -1, NULL);
+        _exit(strcmp(status, "completed") == 0 ? 0 : 1);
+      }
+      if (pid < 0) {
+        g_printerr("hempdem: cannot start a process for member %u: %s\n", next, g_strerror(errno));
+        pids[next] = 0;
+        wait_status[next] = -1;
+        done++;
+      } else {
+        pids[next] = pid;
+        running++;
+        if (!opt->quiet) g_printerr("hempdem: member %u of %u started -> %s\n", next + 1, n, dir);
+      }
+      g_free(dir);
+      next++;
+    }
+    int st = 0;
+    pid_t pid = waitpid(-1, &st, 0);
+    if (pid < 0) break;
+    for (guint m = 0; m < next; m++)
+      if (pids[m] == pid) {
+        wait_status[m] = st;
+        pids[m] = 0;
+        running--;
+        done++;
+        if (!opt->quiet)
+          g_printerr("hempdem: member %u of %u %s\n", m + 1, n,
+                     WIFEXITED(st) && WEXITSTATUS(st) == 0 ? "completed" : "failed");
+      }
+  }
+  for (guint m = 0; m < n; m++) {
+    char *dir = g_strdup(dirs[m]);
+    collect_child(sweep, g_ptr_array_index(members, m), dir, wait_status[m]);
+    ok &= !(WIFEXITED(wait_status[m]) && WEXITSTATUS(wait_status[m]) == 0) ? FALSE : TRUE;
+    g_free(dir);
+  }
+  g_free(pids);
+  g_free(wait_status);
+  return ok;
+}
+
+/* The directories of n members under base (base itself for one member). */
+static char **
+member_dirs(const char *base, guint first, guint n)
+{
+  char **dirs = g_new0(char *, n + 1);
+  for (guint m = 0; m < n; m++) dirs[m] = member_dir(base, first + m, n);
+  return dirs;
+}
+
+/* ---------------- calibration ---------------- */
+
+typedef struct {
+  const HdemRunOptions *opt;
+  Prepared *p;
+  const char *base;
+  guint trials;    /* trials run so far: their directories are trial_NNN */
+  GPtrArray *keep; /* HdemSweepMember arrays of the trials (the sweeps refer to them) */
+} TrialCtx;
+
+/* Runs one trial per value: the experiment with the parameter set, each its
+ * own directory trial_NNN (with the sweep's members under it). */
+static gboolean
+run_trials(void *data, const double *values, gsize n, GArray **results, GError **error)
+{
+  TrialCtx *c = data;
+  const HdemCalibration *cal = &c->p->cal;
+  GPtrArray *members = g_ptr_array_new(); /* all members of all these trials */
+  GPtrArray *dirs = g_ptr_array_new_with_free_func(g_free);
+  GArray *owner = g_array_new(FALSE, FALSE, sizeof(guint)); /* trial of each member */
+  gboolean ok = TRUE;
+  for (gsize t = 0; ok && t < n; t++) {
+    HdemNode *root = hdem_node_copy(c->p->root);
+    char value[64];
+    g_ascii_formatd(value, sizeof value, "%.17g", values[t]);
+    char *set = g_strdup_printf("%s=%s", cal->parameter, value);
+    ok = hdem_config_set(root, set, error);
+    g_free(set);
+    for (char **a = cal->also; ok && *a; a++) {
+      set = g_strdup_printf("%s=%s", *a, value);
+      ok = hdem_config_set(root, set, error);
+      g_free(set);
+    }
+    GPtrArray *sweep = ok ? hdem_sweep_expand(root, error) : NULL;
+    hdem_node_free(root);
+    if (!sweep) {
+      ok = FALSE;
+      break;
+    }
+    g_ptr_array_add(c->keep, sweep);
+    char leaf[32];
+    g_snprintf(leaf, sizeof leaf, "trial_%03u", c->trials + (guint)t);
+    char *tdir = g_build_filename(c->base, leaf, NULL);
+    for (guint m = 0; m < sweep->len; m++) {
+      g_ptr_array_add(members, g_ptr_array_index(sweep, m));
+      g_ptr_array_add(dirs, member_dir(tdir, m, sweep->len));
+      guint tt = (guint)t;
+      g_array_append_val(owner, tt);
+    }
+    g_free(tdir);
+    if (!c->opt->quiet)
+      g_printerr("hempdem: calibrate: trial %u: %s = %s\n", c->trials + (guint)t, cal->parameter,
+                 value);
+  }
+  if (ok) {
+    g_ptr_array_add(dirs, NULL);
+    int jobs = c->opt->jobs > 0 ? c->opt->jobs : MIN((int)members->len, hdem_default_threads());
+    HdemSweep *sweep = hdem_sweep_new();
+    run_members(c->opt, c->p->reg, members, (char **)dirs->pdata, jobs, jobs > 1, sweep);
+    for (gsize t = 0; t < n; t++) results[t] = g_array_new(FALSE, FALSE, sizeof(double));
+    for (guint m = 0; m < members->len; m++) {
+      double v = NAN;
+      if (hdem_sweep_result(sweep, m, cal->result, &v) != HDEM_OK) v = NAN;
+      g_array_append_val(results[g_array_index(owner, guint, m)], v);
+    }
+    hdem_sweep_free(sweep);
+    c->trials += (guint)n;
+  }
+  g_ptr_array_free(members, TRUE);
+  g_ptr_array_free(dirs, TRUE);
+  g_array_free(owner, TRUE);
+  return ok;
+}
+
+static gboolean
+run_calibration(const HdemRunOptions *opt, Prepared *p, const char *base, const char *name)
+{
+  if (!p->cal.sweep && p->members->len > 1) {
+    g_printerr("%s: error: calibrate: a single target value needs an experiment without a "
+               "sweep (give values: to match a result across the sweep)\n",
+               opt->config_path);
+    return FALSE;
+  }
+  if (p->cal.sweep && p->cal.values->len != p->members->len) {
+    g_printerr("%s: error: calibrate: %u target values for a sweep of %u members\n",
+               opt->config_path, p->cal.values->len, p->members->len);
+    return FALSE;
+  }
+  TrialCtx c = {opt, p, base, 0, g_ptr_array_new_with_free_func((GDestroyNotify)g_ptr_array_unref)};
+  HdemJson *j = hdem_json_new();
+  hdem_json_begin_object(j);
+  hdem_json_key(j, "hempdem");
+  hdem_json_string(j, HEMPDEM_VERSION);
+  hdem_json_key(j, "name");
+  hdem_json_string(j, name);
+  GError *e = NULL;
+  gboolean ok = hdem_calibration_run(&p->cal, run_trials, &c, j, &e);
+  hdem_json_key(j, "status");
+  hdem_json_string(j, ok ? "completed" : "failed");
+  hdem_json_end_object(j);
+  char *text = hdem_json_finish(j);
+  char *path = g_build_filename(base, "summary.json", NULL);
+  GError *we = NULL;
+  if (g_mkdir_with_parents(base, 0755) != 0 || !hdem_write_file_atomic(path, text, &we)) {
+    g_printerr("hempdem: %s\n", we ? we->message : g_strerror(errno));
+    g_clear_error(&we);
+    ok = FALSE;
+  }
+  if (e) {
+    g_printerr("hempdem: %s\n", e->message);
+    g_error_free(e);
+  } else if (!opt->quiet) {
+    g_printerr("hempdem: calibration %s after %u trials -> %s\n", ok ? "converged" : "ended",
+               c.trials, path);
+  }
+  g_free(path);
+  g_free(text);
+  g_ptr_array_free(c.keep, TRUE);
+  return ok;
+}
+
+/* Name, machine and output directory of an experiment (its first member). */
+static void
+probe_experiment(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray *members,
+                 char **base, char **name, const HdemMachineClass **machine)
+{
+  HdemSim *s = hdem_experiment_setup(
+      hdem_node_copy(((HdemSweepMember *)g_ptr_array_index(members, 0))->config), opt->config_path,
+      reg, FALSE, NULL);
+  *base = g_strdup(opt->out_dir ? opt->out_dir : s ? s->output.dir : "out");
+  *name = g_strdup(s ? s->name : "experiment");
+  *machine = s ? s->machine_cls : NULL;
+  hdem_sim_free(s);
+}
+
+/* The machine's cross-member analysis and the sweep's summary.json. */
+static gboolean
+finish_sweep(const HdemRunOptions *opt, const HdemRegistry *reg, HdemSweep *sweep, const char *base,
+             const char *name, const HdemMachineClass *machine, gboolean ok)
+{
+  if (machine && machine->analyze) {
+    HdemSim *ctx = hdem_sim_new(NULL, opt->config_path, reg, hdem_host());
+    if (machine->analyze(ctx, sweep) != HDEM_OK) {
+      GError *ae = hdem_sim_take_error(ctx, "analyze");
+      g_printerr("hempdem: machine %s, analyze: %s\n", machine->name, ae->message);
+      g_error_free(ae);
+      ok = FALSE;
+    }
+    hdem_sim_free(ctx);
+  }
+  HdemJson *j = hdem_json_new();
+  hdem_sweep_write(j, sweep, name, machine ? machine->name : NULL, ok ? "completed" : "failed");
+  char *text = hdem_json_finish(j);
+  char *path = g_build_filename(base, "summary.json", NULL);
+  GError *e = NULL;
+  if (g_mkdir_with_parents(base, 0755) != 0 || !hdem_write_file_atomic(path, text, &e)) {
+    g_printerr("hempdem: %s\n", e ? e->message : g_strerror(errno));
+    g_clear_error(&e);
+    ok = FALSE;
+  }
+  g_free(path);
+  g_free(text);
+  return ok;
+}
+
 int
 hdem_cmd_run(const HdemRunOptions *opt)
 {
   Prepared p;
   if (!prepare(opt, &p)) return HDEM_EXIT_INPUT;
-  HdemRegistry *reg = p.reg;
-  GPtrArray *members = p.members;
-  GError *e = NULL;
-  gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
-  HdemSweep *sweep = hdem_sweep_new();
-  char *base = NULL, *name = NULL;
-  const HdemMachineClass *machine = NULL;
-  int exit_code = HDEM_EXIT_OK;
-  for (guint m = 0; m < members->len; m++) {
-    const HdemSweepMember *mem = g_ptr_array_index(members, m);
-    HdemSim *sim =
-        hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, TRUE, &e);
-    if (!base) {
-      /* the sweep's directory: --out, else the first member's output.dir */
-      HdemSim *probe = sim ? NULL
-                           : hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path,
-                                                   reg, FALSE, NULL);
-      const HdemSim *s = sim ? sim : probe;
-      base = g_strdup(opt->out_dir ? opt->out_dir : s ? s->output.dir : "out");
-      name = g_strdup(s ? s->name : "experiment");
-      machine = s ? s->machine_cls : NULL;
-      hdem_sim_free(probe);
-    }
-    char *dir = member_dir(base, m, members->len);
-    if (!opt->quiet && members->len > 1)
-      g_printerr("hempdem: sweep member %u of %u -> %s\n", m + 1, members->len, dir);
-    if (!sim) {
-      g_printerr("%s\n", e->message);
-      hdem_sweep_add(sweep, mem, dir, "failed", e->message, NULL);
-      g_clear_error(&e);
-      exit_code = HDEM_EXIT_FAILED;
-      g_free(dir);
-      continue;
-    }
-    char *error = NULL;
-    const char *status = run_sim(sim, dir, show_progress, &error);
-    if (error) {
-      g_printerr("hempdem: run failed: %s\n", error);
-      exit_code = HDEM_EXIT_FAILED;
-    } else if (!opt->quiet) {
-      g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
-                 sim->step, sim->time, dir);
-    }
-    char *leaf = g_path_get_basename(dir);
-    hdem_sweep_add(sweep, mem, leaf, status, error, sim);
-    g_free(leaf);
-    g_free(error);
-    g_free(dir);
-    hdem_sim_free(sim);
+  char *base, *name;
+  const HdemMachineClass *machine;
+  probe_experiment(opt, p.reg, p.members, &base, &name, &machine);
+  gboolean ok;
+  if (p.cal.parameter) {
+    ok = run_calibration(opt, &p, base, name);
+  } else {
+    int jobs = opt->jobs > 0 ? opt->jobs : MIN((int)p.members->len, hdem_default_threads());
+    char **dirs = member_dirs(base, 0, p.members->len);
+    HdemSweep *sweep = hdem_sweep_new();
+    ok = run_members(opt, p.reg, p.members, dirs, jobs, FALSE, sweep);
+    if (p.members->len > 1) ok = finish_sweep(opt, p.reg, sweep, base, name, machine, ok);
+    hdem_sweep_free(sweep);
+    g_strfreev(dirs);
   }
-  if (members->len > 1) {
-    if (machine && machine->analyze) {
-      HdemSim *ctx = hdem_sim_new(NULL, opt->config_path, reg, hdem_host());
-      if (machine->analyze(ctx, sweep) != HDEM_OK) {
-        GError *ae = hdem_sim_take_error(ctx, "analyze");
-        g_printerr("hempdem: machine %s, analyze: %s\n", machine->name, ae->message);
-        g_error_free(ae);
-        exit_code = HDEM_EXIT_FAILED;
-      }
-      hdem_sim_free(ctx);
-    }
-    HdemJson *j = hdem_json_new();
-    hdem_sweep_write(j, sweep, name, machine ? machine->name : NULL,
-                     exit_code == HDEM_EXIT_OK ? "completed" : "failed");
-    char *text = hdem_json_finish(j);
-    char *path = g_build_filename(base, "summary.json", NULL);
-    if (g_mkdir_with_parents(base, 0755) != 0 || !hdem_write_file_atomic(path, text, &e)) {
-      g_printerr("hempdem: %s\n", e ? e->message : g_strerror(errno));
-      g_clear_error(&e);
-      exit_code = HDEM_EXIT_FAILED;
-    }
-    g_free(path);
-    g_free(text);
-  }
-  hdem_sweep_free(sweep);
   g_free(base);
   g_free(name);
   prepared_clear(&p);
-  return exit_code;
+  return ok ? HDEM_EXIT_OK : HDEM_EXIT_FAILED;
 }
 
 int

@@ -11,8 +11,8 @@ typedef struct {
   const char *config_path; /* the experiment file */
   char **sets;             /* --set PATH=VALUE assignments (NULL-terminated or NULL) */
   const char *out_dir;     /* --out, or NULL */
-  const char *plugin_path; /* --plugin-path, or NULL */
-  gboolean quiet;          /* no progress bar */
+  const char *plugin_path; /* --plugin-path, or NULL */  gboolean quiet;           /* no progress bar */
+  int jobs;                 /* sweep members run at once (processes); 0 = as many as cores */
 } HdemRunOptions;
 
 /* Exit codes of the hempdem command. */

@@ -79,6 +79,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->warnings = g_ptr_array_new_with_free_func(g_free);
   sim->owned = g_ptr_array_new_with_free_func(g_free);
   sim->chunks_pairs = g_array_new(FALSE, FALSE, sizeof(gint64));
+  sim->growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
   sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
   return sim;
@@ -103,6 +104,9 @@ hdem_sim_free(HdemSim *sim)
   g_ptr_array_free(sim->warnings, TRUE);
   g_ptr_array_free(sim->owned, TRUE);
   g_array_free(sim->chunks_pairs, TRUE);
+  for (guint k = 0; k < sim->growths->len; k++)
+    g_free(g_array_index(sim->growths, HdemGrowth, k).radius);
+  g_array_free(sim->growths, TRUE);
   g_array_free(sim->chunks_walls, TRUE);
   g_array_free(sim->chunks_bonds, TRUE);
   hdem_neighbor_clear(&sim->nb);
@@ -473,11 +477,34 @@ hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **erro
   return FALSE;
 }
 
+/* Porosity fills grow linearly from r / factor to r over their duration; a
+ * finished growth is dropped. */
+static void
+grow(HdemSim *sim, double t)
+{
+  for (guint k = 0; k < sim->growths->len;) {
+    HdemGrowth *g = &g_array_index(sim->growths, HdemGrowth, k);
+    double s = CLAMP((t - g->t0) / g->duration, 0.0, 1.0);
+    double scale = 1.0 / g->factor + (1.0 - 1.0 / g->factor) * s;
+    for (gint64 b = 0; b < g->count; b++) {
+      gint64 i = hdem_sim_ball_index(sim, g->first_id + b);
+      if (i >= 0) hdem_sim_set_radius(sim, i, g->radius[b] * scale);
+    }
+    if (s < 1.0) {
+      k++;
+      continue;
+    }
+    g_free(g->radius);
+    g_array_remove_index(sim->growths, k);
+  }
+}
+
 gboolean
 hdem_sim_step(HdemSim *sim, GError **error)
 {
   const HdemMachineClass *mc = sim->machine_cls;
   if (!hook(sim, mc->pre_step, "pre_step", error)) return FALSE;
+  if (sim->growths->len) grow(sim, sim->time + sim->dt);
   if (sim->dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
   double dt = sim->dt;
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);

@@ -34,6 +34,14 @@ typedef struct {
   int32_t clump;    /* clump index, -1 for none */
 } HdemHot;
 
+/* Balls growing to full size (PFC radius expansion of a porosity fill). */
+typedef struct {
+  gint64 first_id, count; /* ids first_id .. first_id + count - 1 */
+  double factor;          /* placed at r / factor */
+  double t0, duration;    /* growth from t0 over duration (s) */
+  double *radius;         /* full radius of each (m) */
+} HdemGrowth;
+
 /* One contact-model instance: a `contacts:` entry or a `bonds:` type. */
 typedef struct {
   const HdemContactModelClass *cls;
@@ -178,7 +186,8 @@ struct HdemSim {
   double worst_overlap_time;    /* when it was seen (s) */
   gboolean warned_unmodelled;   /* the "no contact model for this pair" warning was given */
   gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
-  gint64 next_cluster;          /* cluster id given to the next cluster or clump */
+  gint64 next_cluster;
+  GArray *growths;             /* HdemGrowth still in progress */          /* cluster id given to the next cluster or clump */
   gint64 sort_every;            /* reorder balls in space every this many rebuilds, 0 never */
   gboolean dt_stale;            /* the automatic time step must be re-estimated */
 

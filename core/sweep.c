@@ -70,6 +70,19 @@ hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
   g_ptr_array_add(sweep->members, e);
 }
 
+void
+hdem_sweep_add_results(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
+                       const char *status, const char *error, const GArray *results)
+{
+  hdem_sweep_add(sweep, member, dir, status, error, NULL);
+  HdemSweepEntry *e = g_ptr_array_index(sweep->members, sweep->members->len - 1);
+  for (guint k = 0; k < results->len; k++) {
+    const HdemResult *r = &g_array_index(results, HdemResult, k);
+    HdemResult c = {g_strdup(r->name), g_strdup(r->unit), r->value};
+    g_array_append_val(e->results, c);
+  }
+}
+
 size_t
 hdem_sweep_size(const HdemSweep *sweep)
 {

@@ -27,6 +27,9 @@ void hdem_sweep_free(HdemSweep *sweep);
  * for a member that failed before it had results). */
 void hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
                     const char *status, const char *error, const HdemSim *sim);
+/* The same from results read back (a member run by another process). */
+void hdem_sweep_add_results(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
+                            const char *status, const char *error, const GArray *results);
 /* The top-level summary.json object. */
 void hdem_sweep_write(HdemJson *j, const HdemSweep *sweep, const char *name, const char *machine,
                       const char *status);

@@ -129,5 +129,6 @@ hdem_walls_state(const HdemWall *b, HdemWallState *out)
   memcpy(s.torque, b->torque, sizeof s.torque);
   s.power = b->power;
   s.work = b->work;
+  s.contacts = b->contacts;
   memcpy(out, &s, size);
 }

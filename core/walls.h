@@ -17,8 +17,8 @@ typedef struct {
   double w[3];               /* angular velocity about the reference point (rad/s) */
   double force[3];           /* load exerted by the balls on the body (N) */
   double torque[3];          /* moment of that load about the reference point (N m) */
-  double power;              /* rate of work done by the body on the balls (W) */
-  double work;               /* time integral of power (J) */
+  double power;              /* rate of work done by the body on the balls (W) */  double work;                /* time integral of power (J) */
+  gint64 contacts;             /* balls touching the body in the last evaluation */
   double extent;             /* largest distance of a bounded primitive from pivot0 (m) */
   gboolean unbounded;        /* has a plane: any rotation forces a neighbour rebuild */
   gboolean moving;           /* v or w non-zero at some time since the last rebuild */

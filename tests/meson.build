@@ -30,6 +30,8 @@ engine_tests = {
   'bonds' : 'test-bonds.c',
   'particles' : 'test-particles.c',
   'threads' : 'test-threads.c',
+  'lab' : 'test-lab.c',
+  'shear' : 'test-shear.c',
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),

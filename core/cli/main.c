@@ -25,6 +25,8 @@ static const char *usage_text =
     "  --plugin-path DIRS  extra plugin directories (colon-separated)\n"
     "  --threads N         threads (default $HEMPDEM_THREADS, else all cores);\n"
     "                      results do not depend on it\n"
+    "  --jobs N            sweep members run at once, each its own process with\n"
+    "                      threads / N threads (default: as many as cores)\n"
     "  --quiet             no progress bar or messages\n"
     "\n"
     "  hempdem --version   print the version and plugin ABI\n"
@@ -40,7 +42,9 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
   gboolean quiet = FALSE;
   int threads = 0;
   GOptionEntry entries[] = {
-      {"threads", 'j', 0, G_OPTION_ARG_INT, &threads, "threads (default: all cores)", "N"},
+      {"threads", 't', 0, G_OPTION_ARG_INT, &threads, "threads (default: all cores)", "N"},
+    {"jobs", 'j', 0, G_OPTION_ARG_INT, &opt->jobs,
+     "sweep members run at once as separate processes (default: as many as cores)", "N"},
       {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out, "override a config value", "PATH=VALUE"},
       {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory", "DIR"},
       {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out, "extra plugin directories",

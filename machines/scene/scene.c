@@ -195,17 +195,8 @@ typedef struct {
   int done;
 } Release;
 
-/* A porosity fill still growing to full size. */
-typedef struct {
-  int64_t first_id, count; /* the fill's balls: ids first_id .. first_id + count - 1 */
-  double factor;           /* placed at r / factor */
-  double expand_time;      /* s */
-  double *radius;          /* full radius of each ball (m) */
-} Growth;
 
 typedef struct {
-  Growth *growth;
-  size_t n_growth;
   Release *release;
   size_t n_release;
 } Scene;
@@ -262,13 +253,12 @@ scene_balls(HdemSim *sim, const HdemNode *list)
 }
 
 static int
-scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
+scene_fills(HdemSim *sim, const HdemNode *list)
 {
   if (!list) return HDEM_OK;
   if (host->node_kind(list) != HDEM_NODE_SEQ)
     return host->node_error(sim, list, "expected a list of fills");
   size_t n = host->node_len(list);
-  self->growth = host->alloc(n * sizeof *self->growth);
   for (size_t k = 0; k < n; k++) {
     const HdemNode *item = host->node_item(list, k);
     FillSpec s;
@@ -288,22 +278,8 @@ scene_fills(Scene *self, HdemSim *sim, const HdemNode *list)
     g.cluster = -1;
     memcpy(g.velocity, s.velocity, sizeof g.velocity);
     g.max_attempts = s.max_attempts;
+    g.expand_time = s.expand_time;
     if (host->generate(sim, &g) != HDEM_OK) return host->error_at(sim, item);
-    if (g.expand_factor > 1.0) {
-      HdemBallView v = {sizeof v};
-      host->ball_view(sim, &v);
-      Growth *gr = &self->growth[self->n_growth++];
-      gr->first_id = v.id[g.first];
-      gr->count = g.placed;
-      gr->factor = g.expand_factor;
-      gr->expand_time = s.expand_time;
-      gr->radius = host->alloc((size_t)g.placed * sizeof(double));
-      for (int64_t b = 0; b < g.placed; b++)
-        gr->radius[b] = v.radius[g.first + b] * g.expand_factor;
-      if (s.expand_time == 0.0)
-        for (int64_t b = 0; b < g.placed; b++)
-          host->ball_set_radius(sim, g.first + b, gr->radius[b]);
-    }
   }
   return HDEM_OK;
 }
@@ -612,7 +588,7 @@ scene_create(HdemSim *sim, const void *params)
   const SceneParams *p = params;
   Scene *self = host->alloc(sizeof *self);
   if (host->walls_from_node(sim, p->walls) != HDEM_OK || scene_balls(sim, p->balls) != HDEM_OK ||
-      scene_fills(self, sim, p->generate) != HDEM_OK ||
+      scene_fills(sim, p->generate) != HDEM_OK ||
       scene_particles(self, sim, p->particles) != HDEM_OK ||
       scene_bonds(sim, p->bonds) != HDEM_OK || scene_import(sim, p->import) != HDEM_OK) {
     scene_destroy(self);
@@ -621,30 +597,17 @@ scene_create(HdemSim *sim, const void *params)
   return self;
 }
 
-/* Porosity fills: radii grow linearly from r / factor to r over expand_time.
- * Clumps due for release become bonded clusters. */
+/* Clumps due for release become bonded clusters. */
 static int
 scene_pre_step(void *data, HdemSim *sim)
 {
   Scene *self = data;
-  double t = host->time(sim) + host->timestep(sim);
   for (size_t k = 0; k < self->n_release; k++) {
     Release *r = &self->release[k];
     if (r->done || host->time(sim) < r->time) continue;
     for (int64_t c = r->first; c < r->first + r->count; c++)
       if (host->clump_release(sim, c, r->bond, r->gap) != HDEM_OK) return HDEM_ERROR;
     r->done = 1;
-  }
-  for (size_t k = 0; k < self->n_growth; k++) {
-    Growth *g = &self->growth[k];
-    if (g->expand_time <= 0.0) continue;
-    double s = t >= g->expand_time ? 1.0 : t / g->expand_time;
-    double scale = 1.0 / g->factor + (1.0 - 1.0 / g->factor) * s;
-    for (int64_t b = 0; b < g->count; b++) {
-      int64_t i = host->ball_index(sim, g->first_id + b);
-      if (i >= 0) host->ball_set_radius(sim, i, g->radius[b] * scale);
-    }
-    if (s >= 1.0) g->expand_time = 0.0; /* done */
   }
   return HDEM_OK;
 }
@@ -653,8 +616,6 @@ static void
 scene_destroy(void *data)
 {
   Scene *self = data;
-  for (size_t k = 0; k < self->n_growth; k++) host->free(self->growth[k].radius);
-  host->free(self->growth);
   host->free(self->release);
   host->free(self);
 }

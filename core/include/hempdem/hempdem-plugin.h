@@ -345,6 +345,7 @@ typedef struct HdemWallState {
   double torque[3];           /* N m about pivot */
   double power;               /* W: rate of work the wall does on the balls, -(F.v + M.w) */
   double work;                /* J: time integral of power */
+  int64_t contacts;           /* balls touching the wall in the last evaluation */
 } HdemWallState;
 
 /* Random placement of balls in a region (scene generator, machines). */
@@ -369,10 +370,11 @@ typedef struct HdemGenerate {
   int64_t cluster;      /* -1 */
   double velocity[3];   /* initial velocity (m/s) */
   int64_t max_attempts; /* per ball; 0 = a default */
-  double expand_factor; /* OUT: porosity mode: radii were placed at r/factor; the caller
-                           grows them back with host->ball_set_radius */
+  double expand_factor; /* OUT: porosity mode: radii were placed at r/factor */
   int64_t first;        /* OUT: index of the first generated ball */
   int64_t placed;       /* OUT: balls placed */
+  double expand_time;   /* porosity mode: the host grows the radii back to full size
+                           linearly over this time (s) from now; 0 = at once */
 } HdemGenerate;
 
 /* Particle templates (thesis shapes), placed as free balls, rigid clumps or
@@ -554,6 +556,13 @@ struct HdemHost {
   /* dissolves clump `clump` into its balls, bonding touching members with
    * `bond_type` (>= 0) within `gap` (PFC's clump -> cluster release) */
   int (*clump_release)(HdemSim *sim, int64_t clump, int32_t bond_type, double gap);
+
+  /* measurements */
+  double (*coordination)(HdemSim *sim); /* ball-ball contacts per ball, 2 C / N */
+  /* least squares y = a + b x (through_origin: a = 0); R^2 = 1 - SSres / SStot about the
+   * mean of y; returns HDEM_ERROR for fewer than 2 points */
+  int (*linear_fit)(const double *x, const double *y, size_t n, int through_origin, double *a,
+                    double *b, double *r2);
 
   /* randomness: every stream derives from the experiment seed */
   double (*random_uniform)(HdemSim *sim); /* [0, 1) */

@@ -1,0 +1,314 @@
+/* compression_platen.c — the compression test of a hemp stem (thesis ch. 5,
+ * Fig. 5.3): a bonded hollow-cylinder stem lying along x on a flat base, a
+ * rod across its middle (or a flat plate) pressed down at constant velocity.
+ * Measures the force on the indenter against its travel, finds the first
+ * peak of the force curve (the thesis's "maximum force") and counts the
+ * pieces the stem breaks into. */
+#include <hempdem-plugin.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const HdemHost *host;
+
+typedef struct {
+  double outer_diameter;     /* m: stem outer diameter */
+  double wall_thickness;     /* m: stem wall thickness (two layers of balls t / 2) */
+  double length;             /* m: stem length (along x) */
+  int32_t material;          /* material index of the stem's balls */
+  const char *bond;          /* name of the bond type under `bonds:` */
+  double bond_gap;           /* m: balls closer than this are bonded; NAN = 5 % of t / 2 */
+  int indenter;              /* 0 = rod (cylinder across the stem), 1 = plate (rectangle) */
+  double rod_radius;         /* m: radius of the rod */
+  double gap;                /* m: initial clearance between the indenter and the stem's top */
+  double velocity;           /* m/s: downward speed of the indenter */
+  double max_displacement;   /* m: stop at this indenter travel */
+  double drop_fraction;      /* 1: the first peak is confirmed when the force falls by this */
+  int stop_after_peak;       /* bool: stop once the first peak is confirmed */
+  int32_t base_material;     /* material index of the base */
+  int32_t indenter_material; /* material index of the indenter; -1 = base_material */
+} PlatenParams;
+
+static const char *const compression_platen_indenters[] = {"rod", "plate", NULL};
+
+#define P(f) offsetof(PlatenParams, f)
+static const HdemParam compression_platen_params[] = {
+    {"outer_diameter", HDEM_PARAM_DOUBLE, P(outer_diameter), "m", "10 mm", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "stem outer diameter"},
+    {"wall_thickness", HDEM_PARAM_DOUBLE, P(wall_thickness), "m", "4 mm", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "stem wall thickness: two radial layers of balls t / 2"},
+    {"length", HDEM_PARAM_DOUBLE, P(length), "m", "25 mm", 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
+     "stem length (along x)"},
+    {"material", HDEM_PARAM_MATERIAL, P(material), NULL, NULL, 0, 0, 0, "material of the balls"},
+    {"bond", HDEM_PARAM_STRING, P(bond), NULL, NULL, 0, 0, 0,
+     "bond type (a name under bonds:) joining touching balls"},
+    {"bond_gap", HDEM_PARAM_DOUBLE, P(bond_gap), "m", HDEM_OPTIONAL, 0, HUGE_VAL, 0,
+     "balls closer than this are bonded (default 5 % of the ball diameter t / 2)"},
+    {"indenter", HDEM_PARAM_CHOICE, P(indenter), NULL, "rod", 0, 0, 0,
+     "rod: a cylinder across the middle of the stem; plate: a flat rectangle over all of it",
+     compression_platen_indenters},
+    {"rod_radius", HDEM_PARAM_DOUBLE, P(rod_radius), "m", "5 mm", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "radius of the rod (an assumption: the thesis does not give it)"},
+    {"gap", HDEM_PARAM_DOUBLE, P(gap), "m", "0.05 mm", 0, HUGE_VAL, 0,
+     "initial clearance between the indenter and the top of the stem"},
+    {"velocity", HDEM_PARAM_DOUBLE, P(velocity), "m/s", "0.02 m/s", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "downward speed of the indenter (loading rate)"},
+    {"max_displacement", HDEM_PARAM_DOUBLE, P(max_displacement), "m", "4 mm", 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "stop when the indenter has travelled this far"},
+    {"drop_fraction", HDEM_PARAM_DOUBLE, P(drop_fraction), "1", "0.2", 0, 1,
+     HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE,
+     "the first peak is confirmed when, after a bond broke, the force falls to (1 - this) of it"},
+    {"stop_after_peak", HDEM_PARAM_BOOL, P(stop_after_peak), NULL, "true", 0, 0, 0,
+     "stop once the first peak is confirmed (false: go on to max_displacement)"},
+    {"base_material", HDEM_PARAM_MATERIAL, P(base_material), NULL, NULL, 0, 0, 0,
+     "material of the base"},
+    {"indenter_material", HDEM_PARAM_MATERIAL, P(indenter_material), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "material of the indenter (default: base_material)"},
+    {NULL}};
+
+typedef struct {
+  PlatenParams p;          /* the parameters as given */
+  int32_t base;            /* wall index of the base plane */
+  int32_t indenter;        /* wall index of the rod or plate */
+  int64_t n_balls;         /* balls in the stem */
+  int64_t n_bonds;         /* bonds installed in the stem */
+  double d_ball;           /* m: ball diameter */
+  double m_ball;           /* kg: ball mass */
+  double z_base;           /* m: height of the base plane (bottom of the lowest ball) */
+  double z_top;            /* m: top of the highest ball at the start */
+  double force;            /* N: upward force of the specimen on the indenter, last step */
+  double displacement;     /* m: indenter travel since the start, last step */
+  double peak_force;       /* N: largest force before the first peak was confirmed */
+  double peak_disp;        /* m: travel at peak_force */
+  int peak_confirmed;      /* 1 once the force fell by drop_fraction after a break */
+  double max_force;        /* N: largest force of the run */
+  double max_disp;         /* m: travel at max_force */
+  int done;                /* 1: a stop condition holds */
+  const char *stop_reason; /* why, for the summary */
+} Platen;
+
+static int
+compression_platen_q_force(void *data, HdemSim *sim, int64_t select, double *out)
+{
+  (void)sim, (void)select;
+  out[0] = ((Platen *)data)->force;
+  return HDEM_OK;
+}
+
+static int
+compression_platen_q_displacement(void *data, HdemSim *sim, int64_t select, double *out)
+{
+  (void)sim, (void)select;
+  out[0] = ((Platen *)data)->displacement;
+  return HDEM_OK;
+}
+
+static int
+compression_platen_q_broken(void *data, HdemSim *sim, int64_t select, double *out)
+{
+  (void)data, (void)select;
+  out[0] = (double)host->bonds_broken(sim);
+  return HDEM_OK;
+}
+
+/* The base plane at the bottom of the stem and the indenter just above its
+ * top, moving down. */
+static int
+compression_platen_walls(Platen *self, HdemSim *sim, double y_half, double x_half)
+{
+  const PlatenParams *p = &self->p;
+  double base_pivot[3] = {0, 0, self->z_base};
+  self->base = host->wall_create(sim, "base", p->base_material, base_pivot);
+  if (self->base < 0) return HDEM_ERROR;
+  HdemPrimitive plane = {sizeof plane};
+  plane.type = HDEM_PRIM_PLANE;
+  plane.p[2] = self->z_base;
+  plane.n[2] = 1.0;
+  if (host->wall_add_primitive(sim, self->base, &plane) != HDEM_OK) return HDEM_ERROR;
+
+  int32_t material = p->indenter_material >= 0 ? p->indenter_material : p->base_material;
+  HdemPrimitive ind = {sizeof ind};
+  double pivot[3] = {0, 0, 0};
+  if (p->indenter == 0) {
+    /* a rod along y, three stem widths long, its lowest line `gap` above the stem */
+    double h = 6 * y_half;
+    pivot[2] = self->z_top + p->gap + p->rod_radius;
+    ind.type = HDEM_PRIM_CYLINDER;
+    ind.p[1] = -0.5 * h;
+    ind.p[2] = pivot[2];
+    ind.n[1] = 1.0;
+    ind.a = p->rod_radius;
+    ind.b = h;
+    ind.side = +1;
+  } else {
+    /* a plate over the whole stem: its length plus one diameter along x, three widths in y */
+    pivot[2] = self->z_top + p->gap;
+    ind.type = HDEM_PRIM_RECTANGLE;
+    ind.p[2] = pivot[2];
+    ind.n[2] = -1.0;
+    ind.u[0] = 1.0;
+    ind.a = 2 * x_half + 2 * y_half;
+    ind.b = 6 * y_half;
+  }
+  self->indenter = host->wall_create(sim, "indenter", material, pivot);
+  if (self->indenter < 0 || host->wall_add_primitive(sim, self->indenter, &ind) != HDEM_OK)
+    return HDEM_ERROR;
+  double v[3] = {0, 0, -p->velocity}, w[3] = {0, 0, 0};
+  host->wall_set_velocity(sim, self->indenter, v, w);
+  return HDEM_OK;
+}
+
+static void *
+compression_platen_create(HdemSim *sim, const void *params)
+{
+  const PlatenParams *p = params;
+  int32_t bond = host->bond_type(sim, p->bond);
+  if (bond < 0) {
+    host->error(sim, "no bond type '%s' under bonds:", p->bond);
+    return NULL;
+  }
+  int64_t bonds_before = host->bond_count(sim);
+  /* one stem, axis along x, centre of mass above the origin by the outer radius */
+  HdemPlace pl = {sizeof pl};
+  pl.type = HDEM_TEMPLATE_STEM;
+  pl.size[0] = p->outer_diameter;
+  pl.size[1] = p->wall_thickness;
+  pl.size[2] = p->length;
+  pl.as = HDEM_AS_CLUSTER;
+  pl.material = p->material;
+  pl.bond_type = bond;
+  pl.bond_gap = isnan(p->bond_gap) ? 0.05 * 0.5 * p->wall_thickness : p->bond_gap;
+  pl.count = 1;
+  pl.random = 0;
+  pl.position[2] = 0.5 * p->outer_diameter;
+  pl.orientation[0] = 1.0;
+  if (host->place(sim, &pl) != HDEM_OK) return NULL;
+
+  Platen *self = host->alloc(sizeof *self);
+  self->p = *p;
+  self->n_balls = pl.n_balls;
+  self->n_bonds = host->bond_count(sim) - bonds_before;
+  HdemBallView v = {sizeof v};
+  host->ball_view(sim, &v);
+  double z_lo = HUGE_VAL, z_hi = -HUGE_VAL, y_half = 0, x_half = 0;
+  for (int64_t k = pl.first_ball; k < pl.first_ball + pl.n_balls; k++) {
+    z_lo = fmin(z_lo, v.x[k][2] - v.radius[k]);
+    z_hi = fmax(z_hi, v.x[k][2] + v.radius[k]);
+    y_half = fmax(y_half, fabs(v.x[k][1]) + v.radius[k]);
+    x_half = fmax(x_half, fabs(v.x[k][0]) + v.radius[k]);
+  }
+  self->z_base = z_lo;
+  self->z_top = z_hi;
+  self->d_ball = 2 * v.radius[pl.first_ball];
+  self->m_ball = v.mass[pl.first_ball];
+  if (compression_platen_walls(self, sim, y_half, x_half) != HDEM_OK) {
+    host->free(self);
+    return NULL;
+  }
+  if (host->quantity_add(sim, "force", "N", 1, HDEM_QUANTITY_RECORD, compression_platen_q_force,
+                         self) != HDEM_OK ||
+      host->quantity_add(sim, "displacement", "m", 1, HDEM_QUANTITY_RECORD,
+                         compression_platen_q_displacement, self) != HDEM_OK ||
+      host->quantity_add(sim, "broken_bonds", "1", 1, HDEM_QUANTITY_RECORD,
+                         compression_platen_q_broken, self) != HDEM_OK) {
+    host->free(self);
+    return NULL;
+  }
+  return self;
+}
+
+/* Forces are known: measure the indenter, follow the first peak, test the
+ * stop conditions. */
+static int
+compression_platen_end_of_step(void *data, HdemSim *sim)
+{
+  Platen *self = data;
+  HdemWallState st = {sizeof st};
+  host->wall_state(sim, self->indenter, &st);
+  self->force = st.force[2];
+  self->displacement = -st.position[2];
+  if (self->force > self->max_force) {
+    self->max_force = self->force;
+    self->max_disp = self->displacement;
+  }
+  if (!self->peak_confirmed) {
+    if (self->force > self->peak_force) {
+      self->peak_force = self->force;
+      self->peak_disp = self->displacement;
+    }
+    if (host->bonds_broken(sim) > 0 &&
+        self->force <= (1 - self->p.drop_fraction) * self->peak_force)
+      self->peak_confirmed = 1;
+  }
+  if (self->peak_confirmed && self->p.stop_after_peak) {
+    self->done = 1;
+    self->stop_reason = "first peak confirmed: the force fell by drop_fraction after a break";
+  } else if (self->displacement >= self->p.max_displacement) {
+    self->done = 1;
+    self->stop_reason = "max_displacement reached";
+  }
+  return HDEM_OK;
+}
+
+static int
+compression_platen_finished(void *data, HdemSim *sim)
+{
+  Platen *self = data;
+  if (self->done) host->request_stop(sim, self->stop_reason);
+  return self->done;
+}
+
+static int
+compression_platen_summarize(void *data, HdemSim *sim)
+{
+  Platen *self = data;
+  host->result(sim, "balls", "1", (double)self->n_balls);
+  host->result(sim, "bonds", "1", (double)self->n_bonds);
+  if (self->peak_confirmed) {
+    host->result(sim, "first_peak_force", "N", self->peak_force);
+    host->result(sim, "displacement_at_peak", "m", self->peak_disp);
+  } else {
+    host->warn(sim, "compression_platen: no first peak was confirmed (the force never fell by "
+                    "drop_fraction after a bond broke)");
+  }
+  host->result(sim, "max_force", "N", self->max_force);
+  host->result(sim, "displacement_at_max", "m", self->max_disp);
+  host->result(sim, "fragments", "1", (double)host->fragment_count(sim));
+  host->result(sim, "broken_bonds", "1", (double)host->bonds_broken(sim));
+  host->result(sim, "velocity", "m/s", self->p.velocity);
+  double kn;
+  if (host->material_get(sim, self->p.material, "kn", &kn) && kn > 0)
+    host->result(sim, "quasi_static_ratio", "1",
+                 self->p.velocity / (self->d_ball * sqrt(kn / self->m_ball)));
+  return HDEM_OK;
+}
+
+static void
+compression_platen_destroy(void *data)
+{
+  host->free(data);
+}
+
+static const HdemMachineClass compression_platen_class = {
+    .struct_size = sizeof(HdemMachineClass),
+    .name = "compression_platen",
+    .description = "compression test of a hemp stem (thesis ch. 5): a bonded hollow cylinder on a "
+                   "base, pressed by a rod across its middle or a plate",
+    .params = compression_platen_params,
+    .params_size = sizeof(PlatenParams),
+    .create = compression_platen_create,
+    .end_of_step = compression_platen_end_of_step,
+    .finished = compression_platen_finished,
+    .summarize = compression_platen_summarize,
+    .destroy = compression_platen_destroy,
+};
+
+static int
+compression_platen_init(const HdemHost *h, HdemRegistrar *reg)
+{
+  host = h;
+  return h->register_machine(reg, &compression_platen_class);
+}
+
+HDEM_PLUGIN_DEFINE("compression_platen", "0.1.0", "hemp stem compression test machine",
+                   compression_platen_init)

@@ -1,0 +1,562 @@
+/* shear_box.c — the direct shear test of the thesis (ch. 3).
+ *
+ * Two stacked rings of inner diameter D and height h each, closed by a
+ * bottom disc and a lid. The specimen is generated to a target porosity in
+ * both rings (PFC radius expansion) and settles; then the lid becomes a
+ * servo wall holding the normal stress; once it is held, the lower half
+ * (ring and bottom) moves horizontally at the shear velocity until the shear
+ * displacement is reached. The shear force is what the specimen exerts on
+ * the fixed upper half (upper ring and lid) along the shear direction.
+ *
+ * Stages: fill -> settle -> consolidate -> shear -> done. */
+#include <hempdem-plugin.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const HdemHost *host;
+
+typedef struct {
+  double diameter;            /* inner diameter of the rings (m) */
+  double ring_height;         /* height of each ring (m) */
+  int32_t material;           /* ball material */
+  int32_t ring_material;      /* material of the rings (the thesis: frictionless) */
+  int32_t cap_material;       /* material of the bottom and the lid (friction 1.0) */
+  double radius;              /* ball radius (m) */
+  double radius_max;          /* largest ball radius (m), NAN = all equal */
+  double porosity;            /* target porosity of the generated specimen */
+  double expand_time;         /* s: radius expansion */
+  double settle_time;         /* s: settling after the expansion, before the servo starts */
+  double normal_stress;       /* target normal stress (Pa) */
+  double servo_gain;          /* m/s per Pa; NAN = PFC's estimate 0.5 A / (N k dt) */
+  double servo_max_velocity;  /* m/s: cap on the lid's speed */
+  double servo_integral_time; /* s: integral time of the PI servo; 0 = proportional only (PFC) */
+  double stress_tolerance;    /* relative: consolidated when within this for hold_time */
+  double hold_time;           /* s */
+  double max_consolidation;   /* s: give up waiting for the servo after this */
+  double shear_velocity;      /* m/s */
+  double shear_displacement;  /* m: the shear stage ends here */
+  double yield_fraction;      /* relative displacement (of D) of the yield point, 0.15 */
+} BoxParams;
+
+#define P(f) offsetof(BoxParams, f)
+#define POS  0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE
+static const HdemParam box_params[] = {
+    {"diameter", HDEM_PARAM_DOUBLE, P(diameter), "m", "52 mm", POS, "inner diameter of the rings"},
+    {"ring_height", HDEM_PARAM_DOUBLE, P(ring_height), "m", "23 mm", POS,
+     "height of each of the two rings"},
+    {"material", HDEM_PARAM_MATERIAL, P(material), NULL, NULL, 0, 0, 0, "material of the balls"},
+    {"ring_material", HDEM_PARAM_MATERIAL, P(ring_material), NULL, NULL, 0, 0, 0,
+     "material of the rings (the thesis: frictionless)"},
+    {"cap_material", HDEM_PARAM_MATERIAL, P(cap_material), NULL, NULL, 0, 0, 0,
+     "material of the bottom disc and the lid (the thesis: friction 1.0)"},
+    {"radius", HDEM_PARAM_DOUBLE, P(radius), "m", "1 mm", POS, "ball radius (the smallest)"},
+    {"radius_max", HDEM_PARAM_DOUBLE, P(radius_max), "m", HDEM_OPTIONAL, POS,
+     "largest ball radius: radii uniform in [radius, radius_max]"},
+    {"porosity", HDEM_PARAM_DOUBLE, P(porosity), "1", "0.3", 0, 1,
+     HDEM_PARAM_MIN_EXCLUSIVE | HDEM_PARAM_MAX_EXCLUSIVE,
+     "porosity the specimen is generated to (both rings)"},
+    {"expand_time", HDEM_PARAM_DOUBLE, P(expand_time), "s", "0.01 s", 0, HUGE_VAL, 0,
+     "time over which the radii grow to full size"},
+    {"settle_time", HDEM_PARAM_DOUBLE, P(settle_time), "s", "0.02 s", 0, HUGE_VAL, 0,
+     "settling after the expansion, before the servo starts"},
+    {"normal_stress", HDEM_PARAM_DOUBLE, P(normal_stress), "Pa", NULL, POS,
+     "normal stress the lid holds"},
+    {"servo_gain", HDEM_PARAM_DOUBLE, P(servo_gain), "m/(s Pa)", HDEM_OPTIONAL, POS,
+     "lid velocity per unit stress error (default: PFC's 0.5 A / (N_contacts k_n dt))"},
+    {"servo_max_velocity", HDEM_PARAM_DOUBLE, P(servo_max_velocity), "m/s", "0.05 m/s", POS,
+     "largest lid speed"},
+    {"servo_integral_time", HDEM_PARAM_DOUBLE, P(servo_integral_time), "s", "0.5 ms", 0, HUGE_VAL,
+     0,
+     "integral time T of the PI servo v = G (e + (1/T) int e dt); 0: proportional only, "
+     "as PFC (which lags behind a dilating specimen)"},
+    {"stress_tolerance", HDEM_PARAM_DOUBLE, P(stress_tolerance), "1", "0.01", POS,
+     "consolidated when the stress is within this fraction of the target ..."},
+    {"hold_time", HDEM_PARAM_DOUBLE, P(hold_time), "s", "0.005 s", 0, HUGE_VAL, 0,
+     "... for this long"},
+    {"max_consolidation", HDEM_PARAM_DOUBLE, P(max_consolidation), "s", "0.5 s", POS,
+     "fail if the servo has not held the stress after this long"},
+    {"shear_velocity", HDEM_PARAM_DOUBLE, P(shear_velocity), "m/s", "0.05 m/s", POS,
+     "velocity of the lower half (the lab: 0.2 mm/min; see docs/machines.md)"},
+    {"shear_displacement", HDEM_PARAM_DOUBLE, P(shear_displacement), "m", "9 mm", POS,
+     "the shear stage ends at this displacement"},
+    {"yield_fraction", HDEM_PARAM_DOUBLE, P(yield_fraction), "1", "0.15", POS,
+     "yield point: shear stress at this displacement relative to the diameter"},
+    {NULL}};
+
+typedef enum { STAGE_FILL, STAGE_SETTLE, STAGE_CONSOLIDATE, STAGE_SHEAR, STAGE_DONE } Stage;
+static const char *const stage_names[] = {"fill", "settle", "consolidate", "shear", "done"};
+
+typedef struct {
+  BoxParams p;
+  int32_t lower, bottom; /* the moving lower half: lower ring, bottom disc (wall bodies) */
+  int32_t upper, lid;    /* the fixed upper ring and the servo lid */
+  double area;           /* nominal area pi D^2 / 4 (m^2) */
+  double lid_z0;         /* initial height of the lid (m) */
+  double kn;             /* lid-ball contact stiffness for the servo gain (N/m) */
+  double solid_volume;   /* volume of the balls (m^3) */
+  double mean_diameter;  /* m */
+  int64_t balls;         /* balls generated */
+  double density;        /* kg/m^3 */
+  Stage stage;
+  double stage_start;    /* s */
+  double held_since;     /* s: stress within tolerance since, NAN if not */
+  double error_integral; /* Pa s: integral of the stress error while the servo runs */
+  double shear_start_x;  /* displacement of the lower half when shear began (m) */
+  /* the shear curve */
+  double peak_stress, peak_at;  /* Pa, m */
+  double prev_disp, prev_tau;   /* last sample of the shear stage (m, Pa) */
+  double yield_stress;          /* Pa, NAN until the yield displacement is passed */
+  double sigma_sum, sigma_n;    /* for the mean normal stress of the shear stage */
+  double porosity_consolidated; /* porosity when shearing began */
+  double dilation;              /* lid rise during shear (m) */
+  double coordination;          /* at the start of shear */
+} Box;
+
+/* ---------------- measured quantities ---------------- */
+
+static void
+box_state(HdemSim *sim, int32_t wall, HdemWallState *s)
+{
+  memset(s, 0, sizeof *s);
+  s->struct_size = sizeof *s;
+  host->wall_state(sim, wall, s);
+}
+
+/* Compressive stress on the lid (Pa). */
+static double
+normal_stress(const Box *b, HdemSim *sim)
+{
+  HdemWallState s;
+  box_state(sim, b->lid, &s);
+  return s.force[2] / b->area;
+}
+
+/* The specimen's push on the fixed upper half along x (N). */
+static double
+shear_force(const Box *b, HdemSim *sim)
+{
+  HdemWallState u, l;
+  box_state(sim, b->upper, &u);
+  box_state(sim, b->lid, &l);
+  return u.force[0] + l.force[0];
+}
+
+static double
+shear_displacement(const Box *b, HdemSim *sim)
+{
+  HdemWallState s;
+  box_state(sim, b->lower, &s);
+  return b->stage >= STAGE_SHEAR ? s.position[0] - b->shear_start_x : 0.0;
+}
+
+static double
+lid_height(const Box *b, HdemSim *sim)
+{
+  HdemWallState s;
+  box_state(sim, b->lid, &s);
+  return b->lid_z0 + s.position[2];
+}
+
+static double
+porosity(const Box *b, HdemSim *sim)
+{
+  return 1.0 - b->solid_volume / (b->area * lid_height(b, sim));
+}
+
+typedef enum {
+  Q_SHEAR_FORCE,
+  Q_SHEAR_STRESS,
+  Q_NORMAL,
+  Q_DISP,
+  Q_LID,
+  Q_POROSITY,
+  Q_COORD,
+  Q_STAGE
+} QTag;
+
+typedef struct {
+  Box *box;
+  QTag tag;
+} QData;
+
+static int
+box_quantity(void *data, HdemSim *sim, int64_t select, double *out)
+{
+  (void)select;
+  const QData *q = data;
+  const Box *b = q->box;
+  switch (q->tag) {
+    case Q_SHEAR_FORCE:
+      *out = shear_force(b, sim);
+      break;
+    case Q_SHEAR_STRESS:
+      *out = shear_force(b, sim) / b->area;
+      break;
+    case Q_NORMAL:
+      *out = normal_stress(b, sim);
+      break;
+    case Q_DISP:
+      *out = shear_displacement(b, sim);
+      break;
+    case Q_LID:
+      *out = lid_height(b, sim);
+      break;
+    case Q_POROSITY:
+      *out = porosity(b, sim);
+      break;
+    case Q_COORD:
+      *out = host->coordination(sim);
+      break;
+    case Q_STAGE:
+      *out = b->stage;
+      break;
+  }
+  return HDEM_OK;
+}
+
+/* ---------------- setup ---------------- */
+
+static int
+wall(HdemSim *sim, const char *name, int32_t material, const double pivot[3],
+     const HdemPrimitive *prims, int n)
+{
+  int32_t w = host->wall_create(sim, name, material, pivot);
+  if (w < 0) return -1;
+  for (int k = 0; k < n; k++)
+    if (host->wall_add_primitive(sim, w, &prims[k]) != HDEM_OK) return -1;
+  return w;
+}
+
+static QData qdata[8]; /* one machine per process */
+
+static void box_destroy(void *data);
+
+static void *
+box_create(HdemSim *sim, const void *params)
+{
+  Box *b = host->alloc(sizeof *b);
+  memcpy(&b->p, params, sizeof b->p);
+  const BoxParams *p = &b->p;
+  double R = 0.5 * p->diameter, h = p->ring_height;
+  b->area = M_PI * R * R;
+  b->lid_z0 = 2 * h;
+  double rmax = isnan(p->radius_max) ? p->radius : p->radius_max;
+  if (rmax < p->radius) {
+    host->error(sim, "shear_box: radius_max must be >= radius");
+    box_destroy(b);
+    return NULL;
+  }
+  /* the lid-ball contact stiffness: the two kn in series (linear model) */
+  double kcap;
+  if (!host->material_get(sim, p->material, "kn", &b->kn)) b->kn = NAN;
+  if (host->material_get(sim, p->cap_material, "kn", &kcap)) b->kn = b->kn * kcap / (b->kn + kcap);
+  if (!host->material_get(sim, p->material, "density", &b->density)) {
+    host->error(sim, "shear_box: material '%s' needs a density",
+                host->material_name(sim, p->material));
+    box_destroy(b);
+    return NULL;
+  }
+  static const double z[3] = {0, 0, 1};
+  HdemPrimitive lower[2] = {{sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
+  lower[0].type = HDEM_PRIM_DISC;
+  memcpy(lower[0].n, z, sizeof z);
+  lower[0].a = R + 2 * rmax; /* wider than the ring: no gap at the corner while shearing */
+  lower[1].type = HDEM_PRIM_CYLINDER;
+  memcpy(lower[1].n, z, sizeof z);
+  lower[1].a = R, lower[1].b = h, lower[1].side = -1;
+  HdemPrimitive upper = {sizeof upper};
+  upper.type = HDEM_PRIM_CYLINDER;
+  upper.p[2] = h;
+  memcpy(upper.n, z, sizeof z);
+  upper.a = R, upper.b = h, upper.side = -1;
+  HdemPrimitive lid = {sizeof lid};
+  lid.type = HDEM_PRIM_DISC;
+  lid.p[2] = 2 * h;
+  lid.n[2] = -1;
+  lid.a = R;
+  double origin[3] = {0, 0, 0}, top[3] = {0, 0, 2 * h};
+  /* the lower half is two bodies (ring and bottom have different materials) moved
+   * together; the bottom reaches past the ring so no gap opens while shearing */
+  b->lower = wall(sim, "lower", p->ring_material, origin, &lower[1], 1);
+  int32_t bottom = b->lower >= 0 ? wall(sim, "bottom", p->cap_material, origin, &lower[0], 1) : -1;
+  b->upper = bottom >= 0 ? wall(sim, "upper", p->ring_material, origin, &upper, 1) : -1;
+  b->lid = b->upper >= 0 ? wall(sim, "lid", p->cap_material, top, &lid, 1) : -1;
+  if (b->lid < 0) {
+    box_destroy(b);
+    return NULL;
+  }
+  b->bottom = bottom;
+
+  HdemGenerate g = {sizeof g};
+  g.region.struct_size = sizeof g.region;
+  g.region.type = HDEM_REGION_CYLINDER;
+  g.region.axis[2] = 1;
+  g.region.radius = R;
+  g.region.height = 2 * h;
+  g.porosity = p->porosity;
+  g.radius_min = p->radius;
+  g.radius_max = rmax;
+  g.material = p->material;
+  g.cluster = -1;
+  g.expand_time = p->expand_time;
+  if (host->generate(sim, &g) != HDEM_OK) {
+    box_destroy(b);
+    return NULL;
+  }
+  /* volume and mean size of the full-grown balls */
+  double rm = 0.5 * (p->radius + rmax);
+  double mean_r3 = rmax > p->radius ? (pow(rmax, 4) - pow(p->radius, 4)) / (4 * (rmax - p->radius))
+                                    : pow(p->radius, 3);
+  b->solid_volume = (double)g.placed * 4.0 / 3.0 * M_PI * mean_r3;
+  b->mean_diameter = 2 * rm;
+  b->balls = g.placed;
+  b->stage = STAGE_FILL;
+  b->held_since = NAN;
+  b->yield_stress = NAN;
+  b->peak_stress = -HUGE_VAL;
+
+  static const struct {
+    const char *name, *unit;
+    QTag tag;
+  } qs[] = {{"shear_force", "N", Q_SHEAR_FORCE}, {"shear_stress", "Pa", Q_SHEAR_STRESS},
+            {"normal_stress", "Pa", Q_NORMAL},   {"shear_displacement", "m", Q_DISP},
+            {"lid_height", "m", Q_LID},          {"porosity", "1", Q_POROSITY},
+            {"coordination", "1", Q_COORD},      {"stage", "1", Q_STAGE}};
+  for (int k = 0; k < 8; k++) {
+    qdata[k].box = b;
+    qdata[k].tag = qs[k].tag;
+    if (host->quantity_add(sim, qs[k].name, qs[k].unit, 1, HDEM_QUANTITY_RECORD, box_quantity,
+                           &qdata[k]) != HDEM_OK) {
+      box_destroy(b);
+      return NULL;
+    }
+  }
+  return b;
+}
+
+/* ---------------- the protocol ---------------- */
+
+static void
+set_lower_velocity(Box *b, HdemSim *sim, double vx)
+{
+  double v[3] = {vx, 0, 0}, w[3] = {0, 0, 0};
+  host->wall_set_velocity(sim, b->lower, v, w);
+  host->wall_set_velocity(sim, b->bottom, v, w);
+}
+
+/* The lid as a servo: v = G (e + (1/T) int e dt), e = sigma - sigma_target,
+ * capped. PFC's servo is the proportional part alone; a dilating specimen
+ * then runs ahead of it with a steady error v_dilation / G, which the
+ * integral part removes. */
+static int
+box_pre_step(void *data, HdemSim *sim)
+{
+  Box *b = data;
+  if (b->stage != STAGE_CONSOLIDATE && b->stage != STAGE_SHEAR) return HDEM_OK;
+  const BoxParams *p = &b->p;
+  HdemWallState lid;
+  box_state(sim, b->lid, &lid);
+  double gain = p->servo_gain;
+  if (isnan(gain)) {
+    if (isnan(b->kn))
+      return host->error(sim, "shear_box: the ball material has no kn, so the servo gain cannot "
+                              "be estimated: give machine.params.servo_gain");
+    double contacts = lid.contacts > 0 ? (double)lid.contacts : 1.0;
+    gain = 0.5 * b->area / (contacts * b->kn * host->timestep(sim));
+  }
+  double e = lid.force[2] / b->area - p->normal_stress, dt = host->timestep(sim);
+  double v = gain * e;
+  if (p->servo_integral_time > 0) {
+    /* anti-windup: integrate only while the lid is not at its speed cap */
+    double vi = v + gain * (b->error_integral + e * dt) / p->servo_integral_time;
+    if (fabs(vi) < p->servo_max_velocity) b->error_integral += e * dt;
+    v += gain * b->error_integral / p->servo_integral_time;
+  }
+  v = fmax(-p->servo_max_velocity, fmin(p->servo_max_velocity, v));
+  double lv[3] = {0, 0, v}, w[3] = {0, 0, 0};
+  host->wall_set_velocity(sim, b->lid, lv, w);
+  return HDEM_OK;
+}
+
+static void
+enter(Box *b, HdemSim *sim, Stage stage)
+{
+  b->stage = stage;
+  b->stage_start = host->time(sim);
+  host->log(sim, HDEM_LOG_INFO, "shear_box: %s at t = %g s", stage_names[stage], host->time(sim));
+}
+
+static int
+box_end_of_step(void *data, HdemSim *sim)
+{
+  Box *b = data;
+  const BoxParams *p = &b->p;
+  double t = host->time(sim);
+  switch (b->stage) {
+    case STAGE_FILL:
+      if (t >= p->expand_time) enter(b, sim, STAGE_SETTLE);
+      break;
+    case STAGE_SETTLE:
+      if (t - b->stage_start >= p->settle_time) enter(b, sim, STAGE_CONSOLIDATE);
+      break;
+    case STAGE_CONSOLIDATE: {
+      double sigma = normal_stress(b, sim);
+      if (fabs(sigma - p->normal_stress) <= p->stress_tolerance * p->normal_stress) {
+        if (isnan(b->held_since)) b->held_since = t;
+      } else {
+        b->held_since = NAN;
+      }
+      if (!isnan(b->held_since) && t - b->held_since >= p->hold_time) {
+        HdemWallState l;
+        box_state(sim, b->lower, &l);
+        b->shear_start_x = l.position[0];
+        b->porosity_consolidated = porosity(b, sim);
+        b->coordination = host->coordination(sim);
+        b->dilation = -lid_height(b, sim); /* + the height at the end */
+        b->prev_disp = 0.0;
+        b->prev_tau = shear_force(b, sim) / b->area;
+        set_lower_velocity(b, sim, p->shear_velocity);
+        enter(b, sim, STAGE_SHEAR);
+      } else if (t - b->stage_start > p->max_consolidation) {
+        return host->error(sim,
+                           "shear_box: the servo did not hold %g Pa within %g %% for %g s after "
+                           "%g s of consolidation (the lid measures %g Pa): raise "
+                           "max_consolidation or servo_max_velocity, or give servo_gain",
+                           p->normal_stress, 100 * p->stress_tolerance, p->hold_time,
+                           p->max_consolidation, sigma);
+      }
+      break;
+    }
+    case STAGE_SHEAR: {
+      double d = shear_displacement(b, sim), tau = shear_force(b, sim) / b->area;
+      if (tau > b->peak_stress) b->peak_stress = tau, b->peak_at = d;
+      double dy = p->yield_fraction * p->diameter;
+      if (isnan(b->yield_stress) && d >= dy)
+        b->yield_stress =
+            d > b->prev_disp
+                ? b->prev_tau + (tau - b->prev_tau) * (dy - b->prev_disp) / (d - b->prev_disp)
+                : tau;
+      b->prev_disp = d, b->prev_tau = tau;
+      b->sigma_sum += normal_stress(b, sim);
+      b->sigma_n += 1;
+      if (d >= p->shear_displacement) {
+        set_lower_velocity(b, sim, 0.0);
+        b->dilation += lid_height(b, sim);
+        enter(b, sim, STAGE_DONE);
+      }
+      break;
+    }
+    case STAGE_DONE:
+      break;
+  }
+  return HDEM_OK;
+}
+
+static int
+box_finished(void *data, HdemSim *sim)
+{
+  (void)sim;
+  return ((Box *)data)->stage == STAGE_DONE;
+}
+
+static int
+box_summarize(void *data, HdemSim *sim)
+{
+  Box *b = data;
+  const BoxParams *p = &b->p;
+  host->result(sim, "normal_stress_target", "Pa", p->normal_stress);
+  host->result(sim, "balls", "1", (double)b->balls);
+  host->result(sim, "shear_velocity", "m/s", p->shear_velocity);
+  if (b->stage < STAGE_SHEAR)
+    return host->error(sim,
+                       "shear_box: the run ended in stage %s, before shearing (give a longer "
+                       "solver.duration or none)",
+                       stage_names[b->stage]);
+  host->result(sim, "porosity", "1", b->porosity_consolidated);
+  host->result(sim, "coordination", "1", b->coordination);
+  host->result(sim, "peak_shear_stress", "Pa", b->peak_stress);
+  host->result(sim, "peak_displacement", "m", b->peak_at);
+  if (!isnan(b->yield_stress)) {
+    host->result(sim, "yield_shear_stress", "Pa", b->yield_stress);
+    host->result(sim, "yield_displacement", "m", p->yield_fraction * p->diameter);
+  }
+  if (b->sigma_n > 0) host->result(sim, "normal_stress_mean", "Pa", b->sigma_sum / b->sigma_n);
+  if (b->stage == STAGE_DONE) host->result(sim, "dilation", "m", b->dilation);
+  /* quasi-static check: I = gamma_dot d sqrt(rho / sigma) with gamma_dot = v / (10 d), a
+   * shear band of ten particle diameters */
+  host->result(sim, "inertial_number", "1",
+               p->shear_velocity / 10.0 * sqrt(b->density / p->normal_stress));
+  return HDEM_OK;
+}
+
+/* Mohr-Coulomb across the members of a sweep: tau = c + sigma tan(phi), fitted
+ * freely and through the origin, for the yield and the peak shear stress. */
+static int
+box_analyze(HdemSim *ctx, const HdemSweep *sweep)
+{
+  (void)ctx;
+  size_t n = host->sweep_size(sweep);
+  double *sigma = host->alloc(n * sizeof(double)), *tau = host->alloc(n * sizeof(double));
+  static const char *const which[] = {"yield", "peak"};
+  for (int w = 0; w < 2; w++) {
+    char name[64], key[96];
+    snprintf(name, sizeof name, "%s_shear_stress", which[w]);
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++)
+      if (host->sweep_result(sweep, k, "normal_stress_target", &sigma[m]) == HDEM_OK &&
+          host->sweep_result(sweep, k, name, &tau[m]) == HDEM_OK)
+        m++;
+    double c, slope, r2;
+    if (host->linear_fit(sigma, tau, m, 0, &c, &slope, &r2) != HDEM_OK) continue;
+#define PUT(suffix, unit, value)                                                                   \
+  do {                                                                                             \
+    snprintf(key, sizeof key, "mc_%s_%s", which[w], suffix);                                       \
+    host->analysis(sweep, key, unit, value);                                                       \
+  } while (0)
+    PUT("cohesion", "Pa", c);
+    PUT("friction_coefficient", "1", slope);
+    PUT("friction_angle", "deg", atan(slope) * 180 / M_PI);
+    PUT("r2", "1", r2);
+    host->linear_fit(sigma, tau, m, 1, NULL, &slope, &r2);
+    PUT("origin_friction_coefficient", "1", slope);
+    PUT("origin_friction_angle", "deg", atan(slope) * 180 / M_PI);
+    PUT("origin_r2", "1", r2);
+    PUT("points", "1", (double)m);
+#undef PUT
+  }
+  host->free(sigma);
+  host->free(tau);
+  return HDEM_OK;
+}
+
+static void
+box_destroy(void *data)
+{
+  host->free(data);
+}
+
+static const HdemMachineClass box_class = {
+    .struct_size = sizeof(HdemMachineClass),
+    .name = "shear_box",
+    .description = "direct shear test (thesis ch. 3): two rings, servo lid at constant normal "
+                   "stress, lower half sheared; Mohr-Coulomb fit across a sweep",
+    .params = box_params,
+    .params_size = sizeof(BoxParams),
+    .create = box_create,
+    .pre_step = box_pre_step,
+    .end_of_step = box_end_of_step,
+    .finished = box_finished,
+    .summarize = box_summarize,
+    .analyze = box_analyze,
+    .destroy = box_destroy,
+};
+
+static int
+box_init(const HdemHost *h, HdemRegistrar *reg)
+{
+  host = h;
+  return h->register_machine(reg, &box_class);
+}
+
+HDEM_PLUGIN_DEFINE("shear_box", "0.1.0", "direct shear test machine", box_init)
