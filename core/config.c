@@ -1081,17 +1081,24 @@ hdem_sweep_expand(const HdemNode *root, GError **error)
       char *key_path = hdem_node_path(key);
       /* errors about the path are located at the sweep key */
       ConfigPlace place = {key->file, key->line, key->col, FALSE, key_path};
-      if (!config_set_path(member->config, key->text, hdem_node_copy(value), &place, error)) {
-        g_free(key_path);
+      /* "a.b, a.c": the paths take the same value (they vary together) */
+      char **paths = g_strsplit(key->text, ",", -1);
+      gboolean ok = TRUE;
+      for (char **p = paths; ok && *p; p++) {
+        g_strstrip(*p);
+        ok = config_set_path(member->config, *p, hdem_node_copy(value), &place, error);
+        g_ptr_array_add(member->paths, g_strdup(*p));
+        g_ptr_array_add(member->values, hdem_node_copy(value));
+      }
+      g_strfreev(paths);
+      g_free(key_path);
+      if (!ok) {
         hdem_sweep_member_free(member);
         g_free(digit);
         hdem_node_free(base);
         g_ptr_array_free(members, TRUE);
         return NULL;
       }
-      g_free(key_path);
-      g_ptr_array_add(member->paths, g_strdup(key->text));
-      g_ptr_array_add(member->values, hdem_node_copy(value));
     }
     g_ptr_array_add(members, member);
     /* odometer: the last path varies fastest */

@@ -583,6 +583,22 @@ test_sweep(void)
   g_ptr_array_unref(members);
   hdem_node_free(tree);
 
+  /* "p, q": linked paths take the same value (2 members, not 4) */
+  tree = load_ok("b: {s: 1, t: 1}\nsweep: {'b.s, b.t': [2 MPa, 3 MPa]}\n");
+  members = hdem_sweep_expand(tree, &error);
+  g_assert_no_error(error);
+  g_assert_cmpuint(members->len, ==, 2);
+  for (guint m = 0; m < 2; m++) {
+    HdemSweepMember *mem = members->pdata[m];
+    const char *want = m == 0 ? "2 MPa" : "3 MPa";
+    g_assert_cmpstr(text_of(hdem_config_get(mem->config, "b.s")), ==, want);
+    g_assert_cmpstr(text_of(hdem_config_get(mem->config, "b.t")), ==, want);
+    g_assert_cmpuint(mem->paths->len, ==, 2);
+    g_assert_cmpstr(mem->paths->pdata[1], ==, "b.t");
+  }
+  g_ptr_array_unref(members);
+  hdem_node_free(tree);
+
   /* no sweep: one member, no paths */
   members = hdem_sweep_expand(hdem_node_lookup(root, "machine"), &error);
   g_assert_no_error(error);

@@ -211,6 +211,109 @@ class Runs(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
 
 
+# A short fibre pulled slowly: the elongation when the stress first reaches the
+# target is (n - 1) target / kn_bar (n balls), so the kn_bar that matches an
+# elongation is known exactly. 13 balls, each run well under a second.
+FIBRE = """hempdem: 1
+name: fibre
+materials: {f: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 1.0}}
+contacts: [{between: [f, f], model: linear}]
+bonds: {b: {model: parallel_bond, params: {kn: 1e13 Pa/m, ks: 1e13 Pa/m,
+        tensile_strength: 100 MPa, shear_strength: 100 MPa}}}
+solver: {damping: {local: 0.7}, duration: 1 s}
+machine: {plugin: tensile_tester, params: {length: 6 mm, diameter: 0.5 mm, material: f,
+          bond: b, pull_velocity: 0.05 m/s, target_stress: 50 MPa}}
+"""
+KN_TRUE = 2e13
+
+
+def elongation(length, kn=KN_TRUE, d=0.5e-3, target=50e6):
+    n = int(length / d + 1e-9) + 1
+    return (n - 1) * target / kn
+
+
+class Calibration(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def calibrate(self, name, calibrate, sweep=None):
+        cfg = os.path.join(self.out, name + ".yaml")
+        with open(cfg, "w") as f:
+            f.write(FIBRE + calibrate + (sweep or ""))
+        out = os.path.join(self.out, name)
+        r = hempdem("run", "--quiet", cfg, "--out", out, "--jobs", "2")
+        with open(os.path.join(out, "summary.json")) as f:
+            return r, json.load(f)["calibration"]
+
+    def test_recovers_one_value(self):
+        """kn_bar found from one elongation: within the 1 % tolerance of the truth."""
+        target = elongation(6e-3)
+        r, c = self.calibrate("one", f"""calibrate:
+  parameter: bonds.b.params.kn
+  also: [bonds.b.params.ks]
+  interval: [5e12 Pa/m, 1e14 Pa/m]
+  scale: log
+  target: {{result: elongation_at_target, value: {target!r}}}
+  tolerance: 0.01
+""")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(c["status"], "converged")
+        self.assertEqual(c["method"], "false position")
+        self.assertLess(abs(c["value"] / KN_TRUE - 1), 0.015)
+        self.assertLessEqual(abs(c["difference"]), 0.01 * target)
+        self.assertLessEqual(len(c["trials"]), 10)
+        # every trial is recorded with its own run directory and result
+        for t in c["trials"]:
+            d = os.path.join(self.out, "one", "trial_%03d" % t["trial"])
+            with open(os.path.join(d, "summary.json")) as f:
+                s = json.load(f)
+            self.assertAlmostEqual(s["results"]["elongation_at_target"]["value"], t["result"])
+            self.assertAlmostEqual(t["result"] / elongation(6e-3, t["value"]), 1, delta=0.01)
+
+    def test_recovers_from_a_sweep(self):
+        """kn_bar found from elongations of two lengths at once (golden section)."""
+        r, c = self.calibrate("set", f"""calibrate:
+  parameter: bonds.b.params.kn
+  also: [bonds.b.params.ks]
+  interval: [5e12 Pa/m, 1e14 Pa/m]
+  scale: log
+  target: {{result: elongation_at_target, values: [{elongation(4e-3)!r}, {elongation(6e-3)!r}]}}
+  tolerance: 0.03
+""", "sweep: {machine.params.length: [4 mm, 6 mm]}\n")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(c["status"], "converged")
+        self.assertEqual(c["method"], "golden section")
+        self.assertLess(abs(c["value"] / KN_TRUE - 1), 0.03)
+        self.assertEqual(len(c["trials"][0]["results"]), 2)
+
+    def test_not_bracketed(self):
+        """A target outside the interval is reported, not answered with an end."""
+        r, c = self.calibrate("nb", f"""calibrate:
+  parameter: bonds.b.params.kn
+  interval: [4e13 Pa/m, 1e14 Pa/m]
+  target: {{result: elongation_at_target, value: {elongation(6e-3)!r}}}
+""")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("not inside", r.stderr)
+        self.assertEqual(c["status"], "not_bracketed")
+        self.assertNotIn("value", c)
+        self.assertEqual(len(c["trials"]), 2)
+
+    def test_bad_calibrate_is_located(self):
+        cfg = os.path.join(self.out, "bad.yaml")
+        with open(cfg, "w") as f:
+            f.write(FIBRE + "calibrate: {parameter: bonds.b.params.kn, interval: [1e14, 1e13],\n"
+                    "  target: {result: elongation_at_target, value: 1 mm}}\n")
+        r = hempdem("check", cfg)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(f"{cfg}:", r.stderr)
+        self.assertIn("low < high", r.stderr)
+
+
 if __name__ == "__main__":
     HEMPDEM = os.path.abspath(sys.argv.pop(1))
     TEST_PLUGINS = os.path.abspath(sys.argv.pop(1))

@@ -7,10 +7,8 @@
 # Thesis Table 4.3, simulated elongation (mm) for kn_bar = 1e13, 5e13, 1e14, 5e14,
 # 1e15 Pa/m: 3.32, 1.07, 0.79, 0.57, 0.54 (measured 0.80 mm); 1e14 was chosen.
 #
-# The sweep moves kn_bar and ks_bar together (ks_bar = kn_bar in the thesis), so it
-# sweeps the whole `bonds.fibre.params` map: one path, five maps that differ only in
-# kn and ks. Sweeping `...params.kn` and `...params.ks` as two paths would give the
-# 25-member Cartesian product instead.
+# The sweep moves kn_bar and ks_bar together (ks_bar = kn_bar in the thesis): the
+# two paths in one key vary together.
 #
 # Expect the quasi-static value (n - 1) sigma_c / kn_bar: 2.85, 0.569, 0.285, 0.057,
 # 0.028 mm, not Table 4.3 (which looks like that plus about 0.6 mm; see
@@ -44,9 +42,4 @@ machine:
 output:
   history_every: 200
 sweep:
-  bonds.fibre.params:
-    - {kn: 1e13 Pa/m, ks: 1e13 Pa/m, tensile_strength: 343 MPa, shear_strength: 343 MPa}
-    - {kn: 5e13 Pa/m, ks: 5e13 Pa/m, tensile_strength: 343 MPa, shear_strength: 343 MPa}
-    - {kn: 1e14 Pa/m, ks: 1e14 Pa/m, tensile_strength: 343 MPa, shear_strength: 343 MPa}
-    - {kn: 5e14 Pa/m, ks: 5e14 Pa/m, tensile_strength: 343 MPa, shear_strength: 343 MPa}
-    - {kn: 1e15 Pa/m, ks: 1e15 Pa/m, tensile_strength: 343 MPa, shear_strength: 343 MPa}
+  bonds.fibre.params.kn, bonds.fibre.params.ks: [1e13 Pa/m, 5e13 Pa/m, 1e14 Pa/m, 5e14 Pa/m, 1e15 Pa/m]

@@ -7,10 +7,8 @@
 # Thesis Table 4.3, simulated elongation (mm) for kn_bar = 1e13, 5e13, 1e14, 5e14,
 # 1e15 Pa/m: 3.22, 1.12, 0.86, 0.65, 0.63 (measured 0.88 mm); 1e14 was chosen.
 #
-# The sweep moves kn_bar and ks_bar together (ks_bar = kn_bar in the thesis), so it
-# sweeps the whole `bonds.fibre.params` map: one path, five maps that differ only in
-# kn and ks. Sweeping `...params.kn` and `...params.ks` as two paths would give the
-# 25-member Cartesian product instead.
+# The sweep moves kn_bar and ks_bar together (ks_bar = kn_bar in the thesis): the
+# two paths in one key vary together.
 #
 # Expect the quasi-static value (n - 1) sigma_c / kn_bar: 2.61, 0.523, 0.261, 0.052,
 # 0.026 mm. It reproduces Fig. 4.10 and the Khan validation but not Table 4.3, which
@@ -47,9 +45,4 @@ machine:
 output:
   history_every: 200
 sweep:
-  bonds.fibre.params:
-    - {kn: 1e13 Pa/m, ks: 1e13 Pa/m, tensile_strength: 358 MPa, shear_strength: 358 MPa}
-    - {kn: 5e13 Pa/m, ks: 5e13 Pa/m, tensile_strength: 358 MPa, shear_strength: 358 MPa}
-    - {kn: 1e14 Pa/m, ks: 1e14 Pa/m, tensile_strength: 358 MPa, shear_strength: 358 MPa}
-    - {kn: 5e14 Pa/m, ks: 5e14 Pa/m, tensile_strength: 358 MPa, shear_strength: 358 MPa}
-    - {kn: 1e15 Pa/m, ks: 1e15 Pa/m, tensile_strength: 358 MPa, shear_strength: 358 MPa}
+  bonds.fibre.params.kn, bonds.fibre.params.ks: [1e13 Pa/m, 5e13 Pa/m, 1e14 Pa/m, 5e14 Pa/m, 1e15 Pa/m]

@@ -8,9 +8,7 @@
 # lambda = 1, tau_c = sigma_c. Lab (Khan et al. 2010): mean maximum force 93.67 N.
 # Thesis, simulated first peak (N): 84.65, 93.16, 107.59, 129.35, 352.47; 2.2 MPa chosen.
 #
-# The sweep moves sigma_c and tau_c together, so it sweeps the whole
-# `bonds.stem.params` map (one path, five maps); two paths would give the 25-member
-# Cartesian product.
+# The sweep moves sigma_c and tau_c together: the two paths in one key vary together.
 #
 # Assumptions (the thesis does not give them): rod radius 5 mm; rigid walls (a wall
 # material without kn/ks: the contact takes the ball's stiffness) with friction 1.0,
@@ -61,9 +59,4 @@ machine:
 output:
   history_every: 200
 sweep:
-  bonds.stem.params:
-    - {kn: 2.5e9 Pa/m, ks: 2.5e9 Pa/m, tensile_strength: 2.0 MPa, shear_strength: 2.0 MPa}
-    - {kn: 2.5e9 Pa/m, ks: 2.5e9 Pa/m, tensile_strength: 2.2 MPa, shear_strength: 2.2 MPa}
-    - {kn: 2.5e9 Pa/m, ks: 2.5e9 Pa/m, tensile_strength: 2.5 MPa, shear_strength: 2.5 MPa}
-    - {kn: 2.5e9 Pa/m, ks: 2.5e9 Pa/m, tensile_strength: 3.0 MPa, shear_strength: 3.0 MPa}
-    - {kn: 2.5e9 Pa/m, ks: 2.5e9 Pa/m, tensile_strength: 4.0 MPa, shear_strength: 4.0 MPa}
+  bonds.stem.params.tensile_strength, bonds.stem.params.shear_strength: [2.0 MPa, 2.2 MPa, 2.5 MPa, 3.0 MPa, 4.0 MPa]

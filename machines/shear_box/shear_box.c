@@ -19,6 +19,7 @@ static const HdemHost *host;
 typedef struct {
   double diameter;            /* inner diameter of the rings (m) */
   double ring_height;         /* height of each ring (m) */
+  double collar;              /* m: the upper ring reaches this far above the specimen's top */
   int32_t material;           /* ball material */
   int32_t ring_material;      /* material of the rings (the thesis: frictionless) */
   int32_t cap_material;       /* material of the bottom and the lid (friction 1.0) */
@@ -45,6 +46,9 @@ static const HdemParam box_params[] = {
     {"diameter", HDEM_PARAM_DOUBLE, P(diameter), "m", "52 mm", POS, "inner diameter of the rings"},
     {"ring_height", HDEM_PARAM_DOUBLE, P(ring_height), "m", "23 mm", POS,
      "height of each of the two rings"},
+    {"collar", HDEM_PARAM_DOUBLE, P(collar), "m", "23 mm", 0, HUGE_VAL, 0,
+     "height of the upper ring above the generated specimen, room for the lid to rise "
+     "while the servo unloads it (a specimen generated dense swells)"},
     {"material", HDEM_PARAM_MATERIAL, P(material), NULL, NULL, 0, 0, 0, "material of the balls"},
     {"ring_material", HDEM_PARAM_MATERIAL, P(ring_material), NULL, NULL, 0, 0, 0,
      "material of the rings (the thesis: frictionless)"},
@@ -269,7 +273,7 @@ box_create(HdemSim *sim, const void *params)
   upper.type = HDEM_PRIM_CYLINDER;
   upper.p[2] = h;
   memcpy(upper.n, z, sizeof z);
-  upper.a = R, upper.b = h, upper.side = -1;
+  upper.a = R, upper.b = h + p->collar, upper.side = -1;
   HdemPrimitive lid = {sizeof lid};
   lid.type = HDEM_PRIM_DISC;
   lid.p[2] = 2 * h;
@@ -393,6 +397,12 @@ box_end_of_step(void *data, HdemSim *sim)
   Box *b = data;
   const BoxParams *p = &b->p;
   double t = host->time(sim);
+  if ((b->stage == STAGE_CONSOLIDATE || b->stage == STAGE_SHEAR) &&
+      lid_height(b, sim) > 2 * p->ring_height + p->collar)
+    return host->error(sim,
+                       "shear_box: the lid rose above the upper ring (%g m), so balls can "
+                       "escape: raise machine.params.collar",
+                       2 * p->ring_height + p->collar);
   switch (b->stage) {
     case STAGE_FILL:
       if (t >= p->expand_time) enter(b, sim, STAGE_SETTLE);
