@@ -118,19 +118,24 @@ query_disc(const HdemPrimitive *prim, const double c[3], double r, double margin
   double reach = r + margin;
   if (!(fabs(h) < reach)) return FALSE;
   double wp[3] = {w[0] - h * n[0], w[1] - h * n[1], w[2] - h * n[2]};
-  double rho2 = dot3(wp, wp), a = prim->a;
-  if (rho2 <= a * a) {
+  double rho2 = dot3(wp, wp), a = prim->a, hole = prim->b;
+  if (rho2 <= a * a && rho2 >= hole * hole) {
     *dist = fabs(h);
     plate_normal(n, h, normal);
     return TRUE;
   }
-  double rho = sqrt(rho2);
-  double dr = a - rho; /* < 0: towards the rim */
+  /* the closest point is on the outer rim, or on the rim of the hole */
+  double rho = sqrt(rho2), e[3];
+  if (rho > 0.0) {
+    for (int i = 0; i < 3; i++) e[i] = wp[i] / rho;
+  } else {
+    perpendicular(n, e); /* on the axis of the hole: any direction */
+  }
+  double dr = (rho > a ? a : hole) - rho; /* radial offset from c to the rim */
   double d = sqrt(dr * dr + h * h);
   if (!(d < reach)) return FALSE;
   *dist = d;
-  double k = dr / rho;
-  for (int i = 0; i < 3; i++) normal[i] = (k * wp[i] - h * n[i]) / d;
+  for (int i = 0; i < 3; i++) normal[i] = (dr * e[i] - h * n[i]) / d;
   return TRUE;
 }
 
@@ -458,6 +463,11 @@ hdem_primitive_normalise(HdemPrimitive *prim, GError **error)
       if (!check_direction(type, "n (normal)", x.n, error) ||
           !check_size(type, "a (radius)", x.a, error))
         return FALSE;
+      if (!(x.b >= 0.0 && x.b < x.a)) {
+        g_set_error(error, HDEM_GEOMETRY_ERROR, HDEM_GEOMETRY_ERROR_INVALID,
+                    "%s: b (hole radius) must be >= 0 and < a (radius), got %g", type, x.b);
+        return FALSE;
+      }
       break;
     case HDEM_PRIM_CYLINDER:
       if (!check_direction(type, "n (axis)", x.n, error) ||

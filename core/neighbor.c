@@ -155,10 +155,28 @@ typedef struct {
   HdemNeighbor *nb;
   const HdemBalls *b;
   HdemWalls *w;
-  const gint64 *cell_of; /* cell of each ball */
-  const gint64 *dims;    /* cells per axis */
-  double skin;           /* m */
+  double h;     /* m: cell edge, >= the largest cut-off distance */
+  gint64 mask;  /* buckets - 1 (a power of two) */
+  double skin;  /* m */
 } BuildCtx;
+
+/* The grid is hashed: cell (cx, cy, cz) = floor(x / h) goes to one of a
+ * power-of-two number of buckets, so the cost does not depend on the extent
+ * of the balls (a ball thrown far away neither coarsens the grid nor makes
+ * it huge). Distinct cells that share a bucket only cost distance tests. */
+static inline gint64
+cell_coord(double x, double h)
+{
+  double q = floor(x / h);
+  return fabs(q) < 4e18 ? (gint64)q : 0; /* non-finite or absurd: any cell is correct */
+}
+
+static inline gint64
+bucket_of(gint64 cx, gint64 cy, gint64 cz, gint64 mask)
+{
+  guint64 k = (guint64)cx * 73856093u ^ (guint64)cy * 19349663u ^ (guint64)cz * 83492791u;
+  return (gint64)((k ^ (k >> 29)) & (guint64)mask);
+}
 
 /* Appends the partners of rows lo..hi-1 to `partners` and their counts to `lens`. */
 typedef void (*RowsFn)(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partners);
@@ -169,28 +187,34 @@ pair_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
 {
   const HdemNeighbor *nb = c->nb;
   const HdemBalls *b = c->b;
-  const gint64 *dims = c->dims;
   for (gint64 i = lo; i < hi; i++) {
-    gint64 ci = c->cell_of[i];
-    gint64 cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
-    guint before = partners->len;
-    for (gint64 z = MAX(cz - 1, 0); z <= MIN(cz + 1, dims[2] - 1); z++)
-      for (gint64 y = MAX(cy - 1, 0); y <= MIN(cy + 1, dims[1] - 1); y++)
-        for (gint64 x = MAX(cx - 1, 0); x <= MIN(cx + 1, dims[0] - 1); x++) {
-          gint64 cell = (z * dims[1] + y) * dims[0] + x;
-          for (gint64 s = nb->cell_start[cell]; s < nb->cell_start[cell + 1]; s++) {
-            gint64 j = nb->cell_ball[s];
-            if (j <= i) continue;
-            double dx = b->x[j][0] - b->x[i][0];
-            double dy = b->x[j][1] - b->x[i][1];
-            double dz = b->x[j][2] - b->x[i][2];
-            double cut = b->radius[i] + b->radius[j] + c->skin;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) {
-              int32_t jj = (int32_t)j;
-              g_array_append_val(partners, jj);
-            }
-          }
+    gint64 cx = cell_coord(b->x[i][0], c->h), cy = cell_coord(b->x[i][1], c->h),
+           cz = cell_coord(b->x[i][2], c->h);
+    /* the buckets of the 27 neighbouring cells, each visited once */
+    gint64 buckets[27];
+    int nbk = 0;
+    for (gint64 z = cz - 1; z <= cz + 1; z++)
+      for (gint64 y = cy - 1; y <= cy + 1; y++)
+        for (gint64 x = cx - 1; x <= cx + 1; x++) {
+          gint64 k = bucket_of(x, y, z, c->mask);
+          int seen = 0;
+          for (int q = 0; q < nbk && !seen; q++) seen = buckets[q] == k;
+          if (!seen) buckets[nbk++] = k;
         }
+    guint before = partners->len;
+    for (int q = 0; q < nbk; q++)
+      for (gint64 s = nb->cell_start[buckets[q]]; s < nb->cell_start[buckets[q] + 1]; s++) {
+        gint64 j = nb->cell_ball[s];
+        if (j <= i) continue;
+        double dx = b->x[j][0] - b->x[i][0];
+        double dy = b->x[j][1] - b->x[i][1];
+        double dz = b->x[j][2] - b->x[i][2];
+        double cut = b->radius[i] + b->radius[j] + c->skin;
+        if (dx * dx + dy * dy + dz * dz < cut * cut) {
+          int32_t jj = (int32_t)j;
+          g_array_append_val(partners, jj);
+        }
+      }
     gint64 len = partners->len - before;
     sort_row(&g_array_index(partners, int32_t, before), len);
     g_array_append_val(lens, len);
@@ -252,51 +276,35 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
   gint64 n = b->n;
   double skin = nb->skin;
 
-  /* --- uniform cell grid over the balls' bounding box --- */
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  /* --- hashed cell grid: cells of edge h in 2N..4N buckets --- */
   double rmax = 0.0;
-  for (gint64 i = 0; i < n; i++) {
-    for (int k = 0; k < 3; k++) {
-      lo[k] = MIN(lo[k], b->x[i][k]);
-      hi[k] = MAX(hi[k], b->x[i][k]);
-    }
-    rmax = MAX(rmax, b->radius[i]);
-  }
+  for (gint64 i = 0; i < n; i++) rmax = MAX(rmax, b->radius[i]);
   double h = MAX(2.0 * rmax + skin, 1e-12);
-  gint64 dims[3], n_cells;
-  for (;;) {
-    n_cells = 1;
-    for (int k = 0; k < 3; k++) {
-      dims[k] = n ? (gint64)floor((hi[k] - lo[k]) / h) + 1 : 1;
-      n_cells *= dims[k];
-    }
-    if (n_cells <= MAX(8 * n, 4096)) break;
-    h *= 1.26; /* sparse set: coarser cells keep the grid O(N) */
-  }
-  if (n_cells + 1 > nb->n_cells_alloc) {
-    nb->n_cells_alloc = n_cells + 1;
+  gint64 n_buckets = 1024;
+  while (n_buckets < 2 * n) n_buckets *= 2;
+  if (n_buckets + 1 > nb->n_cells_alloc) {
+    nb->n_cells_alloc = n_buckets + 1;
     nb->cell_start = g_renew(gint64, nb->cell_start, nb->n_cells_alloc);
   }
   nb->cell_ball = g_renew(gint64, nb->cell_ball, MAX(n, 1));
   gint64 *cell_of = g_new(gint64, MAX(n, 1));
-  memset(nb->cell_start, 0, sizeof(gint64) * (gsize)(n_cells + 1));
+  memset(nb->cell_start, 0, sizeof(gint64) * (gsize)(n_buckets + 1));
   for (gint64 i = 0; i < n; i++) {
-    gint64 c[3];
-    for (int k = 0; k < 3; k++) c[k] = MIN((gint64)((b->x[i][k] - lo[k]) / h), dims[k] - 1);
-    cell_of[i] = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+    cell_of[i] = bucket_of(cell_coord(b->x[i][0], h), cell_coord(b->x[i][1], h),
+                           cell_coord(b->x[i][2], h), n_buckets - 1);
     nb->cell_start[cell_of[i] + 1]++;
   }
-  for (gint64 c = 0; c < n_cells; c++) nb->cell_start[c + 1] += nb->cell_start[c];
-  gint64 *fill = g_memdup2(nb->cell_start, sizeof(gint64) * (gsize)n_cells);
+  for (gint64 c = 0; c < n_buckets; c++) nb->cell_start[c + 1] += nb->cell_start[c];
+  gint64 *fill = g_memdup2(nb->cell_start, sizeof(gint64) * (gsize)n_buckets);
   for (gint64 i = 0; i < n; i++) nb->cell_ball[fill[cell_of[i]]++] = i;
   g_free(fill);
+  g_free(cell_of);
 
   /* --- ball-ball half list, then ball-wall candidates, built in parallel
    * over contiguous blocks of rows and joined in row order --- */
-  BuildCtx ctx = {nb, b, w, cell_of, dims, skin};
+  BuildCtx ctx = {nb, b, w, h, n_buckets - 1, skin};
   GArray *row_len, *partners;
   build_rows(&ctx, pair_rows, &row_len, &partners);
-  g_free(cell_of);
   pairlist_install(&nb->pairs, n, row_len, partners, map, TRUE, flip, flip_data);
   g_array_free(row_len, TRUE);
   build_rows(&ctx, wall_rows, &row_len, &partners);

@@ -1,4 +1,4 @@
-/* neighbor.h — Verlet lists built on a uniform cell grid, with per-pair
+/* neighbor.h — Verlet lists built on a hashed cell grid, with per-pair
  * contact history carried across rebuilds (DESIGN 4, "Neighbours").
  *
  * Ball-ball pairs form a half list in CSR layout: row i holds the balls

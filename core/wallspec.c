@@ -19,6 +19,7 @@ typedef struct {
   double u[3];                /* rectangle in-plane axis */
   const HdemNode *size;       /* rectangle [a, b] */
   double radius, height;      /* m */
+  double inner_radius;        /* disc: radius of the hole (m), 0 = none */
   int side;                   /* cylinder: 0 inner, 1 outer */
   double a[3], b[3];          /* segment ends (m) */
 } WallSpec;
@@ -89,6 +90,8 @@ static const HdemParam disc_table[] = {
     {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre"},
     {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal"},
     {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius"},
+    {"inner_radius", HDEM_PARAM_DOUBLE, O(inner_radius), "m", "0", 0, HUGE_VAL, 0,
+     "radius of a central hole (an annulus, e.g. the rim of a ring)"},
     {NULL}};
 static const HdemParam cylinder_table[] = {
     COMMON,
@@ -195,6 +198,12 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
         memcpy(p.p, s.point, sizeof p.p);
         memcpy(p.n, s.normal, sizeof p.n);
         p.a = s.radius;
+        p.b = s.inner_radius;
+        if (p.b >= p.a) {
+          hdem_node_set_error(error, hdem_node_lookup(item, "inner_radius"),
+                              "inner_radius must be smaller than radius");
+          goto fail;
+        }
         break;
       case 3:
         p.type = HDEM_PRIM_CYLINDER;

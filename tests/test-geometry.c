@@ -155,7 +155,12 @@ surface_point(const HdemPrimitive *prim, int k, double s, double t, double x[3])
     case HDEM_PRIM_DISC: {
       double v2[2];
       frame(prim->n, e1, e2);
-      unit_disc(s, t, v2);
+      if (prim->b > 0) { /* an annulus: polar, the rims at s = 0 and 1 */
+        double rho = prim->b + s * (prim->a - prim->b), phi = azimuth(t);
+        v2[0] = rho / prim->a * cos(phi), v2[1] = rho / prim->a * sin(phi);
+      } else {
+        unit_disc(s, t, v2);
+      }
       for (int i = 0; i < 3; i++) x[i] = prim->p[i] + prim->a * (v2[0] * e1[i] + v2[1] * e2[i]);
       return TRUE;
     }
@@ -297,6 +302,8 @@ random_primitive(GRand *rng, HdemPrimitiveType type, HdemPrimitive *prim)
   prim->a = g_rand_double_range(rng, 0.2, 2.0);
   prim->b = g_rand_double_range(rng, 0.2, 2.0);
   prim->side = g_rand_boolean(rng) ? 1 : -1;
+  if (type == HDEM_PRIM_DISC) /* half of them annuli */
+    prim->b = g_rand_boolean(rng) ? 0.0 : prim->a * g_rand_double_range(rng, 0.1, 0.7);
   if (type == HDEM_PRIM_SEGMENT) {
     random_point(rng, -1.0, 1.0, prim->u);
     prim->a = g_rand_double_range(rng, 0.02, 0.5);
@@ -611,6 +618,18 @@ test_query_disc(void)
                  -(0.8 * sqrt(2.0) - 1.0) / sqrt(2.0) / hypot(0.8 * sqrt(2.0) - 1.0, 0.1),
                  -(0.8 * sqrt(2.0) - 1.0) / sqrt(2.0) / hypot(0.8 * sqrt(2.0) - 1.0, 0.1),
                  -0.1 / hypot(0.8 * sqrt(2.0) - 1.0, 0.1));
+
+  /* an annulus (hole radius 0.5): over the ring, at the hole's rim, in the hole */
+  HdemPrimitive an = make(HDEM_PRIM_DISC, O, Z, NULL, NULL, 1.0, 0.5, 0);
+  expect_contact(&an, 0.7, 0.0, 0.1, 0.2, 0.0, 0.1, 0, 0, -1);
+  expect_contact(&an, 0.0, 0.2, 0.4, 0.6, 0.0, 0.5, 0, 0.6, -0.8);
+  expect_contact(&an, -0.3, 0.0, 0.0, 0.25, 0.0, 0.2, -1, 0, 0); /* in the plane, in the hole */
+  expect_none(&an, 0.0, 0.2, 0.4, 0.45, 0.0);
+  expect_contact(&an, 1.3, 0.0, 0.4, 0.6, 0.0, 0.5, -0.6, 0, -0.8); /* the outer rim as before */
+  double on_axis[3] = {0, 0, 0.1}, d, nrm[3]; /* on the axis: any radial direction */
+  g_assert_true(hdem_primitive_query(&an, on_axis, 0.6, 0.0, &d, nrm));
+  g_assert_cmpfloat_with_epsilon(d, hypot(0.5, 0.1), 1e-14);
+  g_assert_cmpfloat_with_epsilon(nrm[2], -0.1 / hypot(0.5, 0.1), 1e-14);
 }
 
 static void
@@ -776,6 +795,10 @@ test_normalise(void)
   expect_invalid(p, "disc: a (radius)");
   p = base, p.type = HDEM_PRIM_DISC, p.a = NAN;
   expect_invalid(p, "disc: a (radius)");
+  p = base, p.type = HDEM_PRIM_DISC, p.b = 1.0; /* the hole as large as the disc */
+  expect_invalid(p, "disc: b (hole radius)");
+  p = base, p.type = HDEM_PRIM_DISC, p.b = 0.5;
+  g_assert_true(hdem_primitive_normalise(&p, &error));
   p = base, p.type = HDEM_PRIM_CYLINDER, p.a = -2.0;
   expect_invalid(p, "cylinder: a (radius)");
   p = base, p.type = HDEM_PRIM_CYLINDER, p.b = 0.0;

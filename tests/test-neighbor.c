@@ -87,6 +87,17 @@ test_brute_force(void)
   hdem_neighbor_build(&nb, &b, &w, NULL, NULL, NULL);
   assert_equal_to_brute_force(&nb, &b);
   g_assert_cmpint(nb.builds, ==, 2);
+
+  /* balls thrown far away (and to negative coordinates), two of them
+   * touching each other: the hashed grid still finds exactly the pairs */
+  static const double far[4][3] = {
+      {1e3, -2e3, 5e2}, {1e3 + 1.5e-3, -2e3, 5e2}, {-7.5, 3.25, -1e4}, {-0.02, -0.02, -0.02}};
+  for (int k = 0; k < 4; k++) hdem_balls_append(&b, far[k], 1e-3, 1.0, 0);
+  hdem_neighbor_build(&nb, &b, &w, NULL, NULL, NULL);
+  assert_equal_to_brute_force(&nb, &b);
+  gint64 a = b.n - 4;
+  g_assert_cmpint(nb.pairs.start[a + 1] - nb.pairs.start[a], ==, 1);
+  g_assert_cmpint(nb.pairs.j[nb.pairs.start[a]], ==, a + 1);
   hdem_neighbor_clear(&nb);
   hdem_walls_clear(&w);
   hdem_balls_clear(&b);

@@ -46,6 +46,7 @@ machine:
     expand_time: 0.01 s
     settle_time: 0.01 s
     normal_stress: 44.3 kPa
+    servo_max_velocity: 0.5 m/s # the generated specimen starts near 1 MPa: unload it quickly
     shear_velocity: 50 mm/s
     shear_displacement: 9 mm
     yield_fraction: 0.15

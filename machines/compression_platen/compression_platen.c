@@ -81,6 +81,8 @@ typedef struct {
   double peak_force;       /* N: largest force before the first peak was confirmed */
   double peak_disp;        /* m: travel at peak_force */
   int peak_confirmed;      /* 1 once the force fell by drop_fraction after a break */
+  double break_force;      /* N: force in the step the first bond broke, NAN before */
+  double break_disp;       /* m: travel then */
   double max_force;        /* N: largest force of the run */
   double max_disp;         /* m: travel at max_force */
   int done;                /* 1: a stop condition holds */
@@ -188,6 +190,7 @@ compression_platen_create(HdemSim *sim, const void *params)
   self->p = *p;
   self->n_balls = pl.n_balls;
   self->n_bonds = host->bond_count(sim) - bonds_before;
+  self->break_force = NAN;
   HdemBallView v = {sizeof v};
   host->ball_view(sim, &v);
   double z_lo = HUGE_VAL, z_hi = -HUGE_VAL, y_half = 0, x_half = 0;
@@ -231,6 +234,10 @@ compression_platen_end_of_step(void *data, HdemSim *sim)
     self->max_force = self->force;
     self->max_disp = self->displacement;
   }
+  if (isnan(self->break_force) && host->bonds_broken(sim) > 0) {
+    self->break_force = self->force;
+    self->break_disp = self->displacement;
+  }
   if (!self->peak_confirmed) {
     if (self->force > self->peak_force) {
       self->peak_force = self->force;
@@ -270,6 +277,10 @@ compression_platen_summarize(void *data, HdemSim *sim)
   } else {
     host->warn(sim, "compression_platen: no first peak was confirmed (the force never fell by "
                     "drop_fraction after a bond broke)");
+  }
+  if (!isnan(self->break_force)) {
+    host->result(sim, "first_break_force", "N", self->break_force);
+    host->result(sim, "first_break_displacement", "m", self->break_disp);
   }
   host->result(sim, "max_force", "N", self->max_force);
   host->result(sim, "displacement_at_max", "m", self->max_disp);

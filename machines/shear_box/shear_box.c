@@ -262,18 +262,27 @@ box_create(HdemSim *sim, const void *params)
     return NULL;
   }
   static const double z[3] = {0, 0, 1};
-  HdemPrimitive lower[2] = {{sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
+  /* the rings' walls have a thickness: where the halves are offset, the
+   * lower ring's top face carries the balls of the upper half that overhang
+   * it and the upper ring's bottom face holds down those of the lower half */
+  double rim = R + p->shear_displacement + 2 * rmax;
+  HdemPrimitive lower[3] = {{sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
   lower[0].type = HDEM_PRIM_DISC;
   memcpy(lower[0].n, z, sizeof z);
   lower[0].a = R + 2 * rmax; /* wider than the ring: no gap at the corner while shearing */
   lower[1].type = HDEM_PRIM_CYLINDER;
   memcpy(lower[1].n, z, sizeof z);
   lower[1].a = R, lower[1].b = h, lower[1].side = -1;
-  HdemPrimitive upper = {sizeof upper};
-  upper.type = HDEM_PRIM_CYLINDER;
-  upper.p[2] = h;
-  memcpy(upper.n, z, sizeof z);
-  upper.a = R, upper.b = h + p->collar, upper.side = -1;
+  lower[2].type = HDEM_PRIM_DISC; /* the top face of the lower ring */
+  lower[2].p[2] = h;
+  memcpy(lower[2].n, z, sizeof z);
+  lower[2].a = rim, lower[2].b = R;
+  HdemPrimitive upper[2] = {{sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
+  upper[0].type = HDEM_PRIM_CYLINDER;
+  upper[0].p[2] = h;
+  memcpy(upper[0].n, z, sizeof z);
+  upper[0].a = R, upper[0].b = h + p->collar, upper[0].side = -1;
+  upper[1] = lower[2]; /* the bottom face of the upper ring */
   HdemPrimitive lid = {sizeof lid};
   lid.type = HDEM_PRIM_DISC;
   lid.p[2] = 2 * h;
@@ -282,9 +291,9 @@ box_create(HdemSim *sim, const void *params)
   double origin[3] = {0, 0, 0}, top[3] = {0, 0, 2 * h};
   /* the lower half is two bodies (ring and bottom have different materials) moved
    * together; the bottom reaches past the ring so no gap opens while shearing */
-  b->lower = wall(sim, "lower", p->ring_material, origin, &lower[1], 1);
+  b->lower = wall(sim, "lower", p->ring_material, origin, &lower[1], 2);
   int32_t bottom = b->lower >= 0 ? wall(sim, "bottom", p->cap_material, origin, &lower[0], 1) : -1;
-  b->upper = bottom >= 0 ? wall(sim, "upper", p->ring_material, origin, &upper, 1) : -1;
+  b->upper = bottom >= 0 ? wall(sim, "upper", p->ring_material, origin, upper, 2) : -1;
   b->lid = b->upper >= 0 ? wall(sim, "lid", p->cap_material, top, &lid, 1) : -1;
   if (b->lid < 0) {
     box_destroy(b);

@@ -313,7 +313,7 @@ typedef struct HdemBallView {
 typedef enum HdemPrimitiveType {
   HDEM_PRIM_PLANE = 1, /* infinite plane: p = point, n = normal (balls on the +n side) */
   HDEM_PRIM_RECTANGLE, /* p = centre, n = normal, u = in-plane axis, a x b = full size */
-  HDEM_PRIM_DISC,      /* p = centre, n = normal, a = radius */
+  HDEM_PRIM_DISC,      /* p = centre, n = normal, a = radius, b = hole radius (0: none) */
   HDEM_PRIM_CYLINDER,  /* p = base centre, n = axis, a = radius, b = height, side +1/-1 */
   HDEM_PRIM_SEGMENT,   /* p = end a, u = end b, a = wire radius ("3D line") */
   HDEM_PRIM_TRIANGLE   /* p, u, q = corners */
