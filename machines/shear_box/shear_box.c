@@ -38,6 +38,7 @@ typedef struct {
   double shear_velocity;      /* m/s */
   double shear_displacement;  /* m: the shear stage ends here */
   double yield_fraction;      /* relative displacement (of D) of the yield point, 0.15 */
+  double window;              /* m: the shear curve is averaged over this much displacement */
 } BoxParams;
 
 #define P(f) offsetof(BoxParams, f)
@@ -86,6 +87,9 @@ static const HdemParam box_params[] = {
      "the shear stage ends at this displacement"},
     {"yield_fraction", HDEM_PARAM_DOUBLE, P(yield_fraction), "1", "0.15", POS,
      "yield point: shear stress at this displacement relative to the diameter"},
+    {"window", HDEM_PARAM_DOUBLE, P(window), "m", "1 mm", POS,
+     "the yield and peak stresses are means of the shear curve over this much displacement "
+     "(a DEM curve fluctuates from step to step)"},
     {NULL}};
 
 typedef enum { STAGE_FILL, STAGE_SETTLE, STAGE_CONSOLIDATE, STAGE_SHEAR, STAGE_DONE } Stage;
@@ -108,9 +112,11 @@ typedef struct {
   double error_integral; /* Pa s: integral of the stress error while the servo runs */
   double shear_start_x;  /* displacement of the lower half when shear began (m) */
   /* the shear curve */
-  double peak_stress, peak_at;  /* Pa, m */
-  double prev_disp, prev_tau;   /* last sample of the shear stage (m, Pa) */
-  double yield_stress;          /* Pa, NAN until the yield displacement is passed */
+  /* the shear curve in bins a quarter of the window wide: sums of tau and tau^2 (Pa, Pa^2)
+   * and sample counts */
+  double *bin_sum, *bin_sum2, *bin_n;
+  int n_bins;
+  double bin_origin; /* m: bins start here, so that one window is the yield window exactly */
   double sigma_sum, sigma_n;    /* for the mean normal stress of the shear stage */
   double porosity_consolidated; /* porosity when shearing began */
   double dilation;              /* lid rise during shear (m) */
@@ -266,7 +272,8 @@ box_create(HdemSim *sim, const void *params)
    * lower ring's top face carries the balls of the upper half that overhang
    * it and the upper ring's bottom face holds down those of the lower half */
   double rim = R + p->shear_displacement + 2 * rmax;
-  HdemPrimitive lower[3] = {{sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
+  HdemPrimitive lower[3] = {
+      {sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}, {sizeof(HdemPrimitive)}};
   lower[0].type = HDEM_PRIM_DISC;
   memcpy(lower[0].n, z, sizeof z);
   lower[0].a = R + 2 * rmax; /* wider than the ring: no gap at the corner while shearing */
@@ -326,8 +333,13 @@ box_create(HdemSim *sim, const void *params)
   b->balls = g.placed;
   b->stage = STAGE_FILL;
   b->held_since = NAN;
-  b->yield_stress = NAN;
-  b->peak_stress = -HUGE_VAL;
+  double bw = 0.25 * p->window, y0 = p->yield_fraction * p->diameter - 0.5 * p->window;
+  b->bin_origin = y0 - bw * ceil(y0 / bw); /* <= 0 */
+  b->n_bins = (int)ceil((p->shear_displacement - b->bin_origin) / bw) + 1;
+  b->bin_sum = host->alloc(3 * (size_t)b->n_bins * sizeof(double));
+  b->bin_sum2 = b->bin_sum + b->n_bins;
+  b->bin_n = b->bin_sum2 + b->n_bins;
+  memset(b->bin_sum, 0, 3 * (size_t)b->n_bins * sizeof(double));
 
   static const struct {
     const char *name, *unit;
@@ -433,8 +445,6 @@ box_end_of_step(void *data, HdemSim *sim)
         b->porosity_consolidated = porosity(b, sim);
         b->coordination = host->coordination(sim);
         b->dilation = -lid_height(b, sim); /* + the height at the end */
-        b->prev_disp = 0.0;
-        b->prev_tau = shear_force(b, sim) / b->area;
         set_lower_velocity(b, sim, p->shear_velocity);
         enter(b, sim, STAGE_SHEAR);
       } else if (t - b->stage_start > p->max_consolidation) {
@@ -449,14 +459,8 @@ box_end_of_step(void *data, HdemSim *sim)
     }
     case STAGE_SHEAR: {
       double d = shear_displacement(b, sim), tau = shear_force(b, sim) / b->area;
-      if (tau > b->peak_stress) b->peak_stress = tau, b->peak_at = d;
-      double dy = p->yield_fraction * p->diameter;
-      if (isnan(b->yield_stress) && d >= dy)
-        b->yield_stress =
-            d > b->prev_disp
-                ? b->prev_tau + (tau - b->prev_tau) * (dy - b->prev_disp) / (d - b->prev_disp)
-                : tau;
-      b->prev_disp = d, b->prev_tau = tau;
+      int k = (int)floor((d - b->bin_origin) / (0.25 * p->window));
+      if (k >= 0 && k < b->n_bins) b->bin_sum[k] += tau, b->bin_sum2[k] += tau * tau, b->bin_n[k]++;
       b->sigma_sum += normal_stress(b, sim);
       b->sigma_n += 1;
       if (d >= p->shear_displacement) {
@@ -479,6 +483,21 @@ box_finished(void *data, HdemSim *sim)
   return ((Box *)data)->stage == STAGE_DONE;
 }
 
+/* Mean and standard deviation of the shear stress over bins k..k+3 (one
+ * window); FALSE when the curve does not cover them all. */
+static int
+window_mean(const Box *b, int k, double *mean, double *sd)
+{
+  double s = 0, s2 = 0, n = 0;
+  for (int q = k; q < k + 4; q++) {
+    if (q < 0 || q >= b->n_bins || b->bin_n[q] == 0) return 0;
+    s += b->bin_sum[q], s2 += b->bin_sum2[q], n += b->bin_n[q];
+  }
+  *mean = s / n;
+  *sd = sqrt(fmax(0.0, s2 / n - *mean * *mean));
+  return 1;
+}
+
 static int
 box_summarize(void *data, HdemSim *sim)
 {
@@ -494,11 +513,21 @@ box_summarize(void *data, HdemSim *sim)
                        stage_names[b->stage]);
   host->result(sim, "porosity", "1", b->porosity_consolidated);
   host->result(sim, "coordination", "1", b->coordination);
-  host->result(sim, "peak_shear_stress", "Pa", b->peak_stress);
-  host->result(sim, "peak_displacement", "m", b->peak_at);
-  if (!isnan(b->yield_stress)) {
-    host->result(sim, "yield_shear_stress", "Pa", b->yield_stress);
-    host->result(sim, "yield_displacement", "m", p->yield_fraction * p->diameter);
+  /* the curve averaged over windows of four bins */
+  double bw = 0.25 * p->window, peak = -HUGE_VAL, peak_at = NAN;
+  for (int k = 0; k + 4 <= b->n_bins; k++) {
+    double m, sd;
+    if (window_mean(b, k, &m, &sd) && m > peak) peak = m, peak_at = b->bin_origin + (k + 2) * bw;
+  }
+  if (!isnan(peak_at)) {
+    host->result(sim, "peak_shear_stress", "Pa", peak);
+    host->result(sim, "peak_displacement", "m", peak_at);
+  }
+  double dy = p->yield_fraction * p->diameter, yield, sd;
+  if (window_mean(b, (int)lround((dy - 0.5 * p->window - b->bin_origin) / bw), &yield, &sd)) {
+    host->result(sim, "yield_shear_stress", "Pa", yield);
+    host->result(sim, "yield_shear_stress_sd", "Pa", sd);
+    host->result(sim, "yield_displacement", "m", dy);
   }
   if (b->sigma_n > 0) host->result(sim, "normal_stress_mean", "Pa", b->sigma_sum / b->sigma_n);
   if (b->stage == STAGE_DONE) host->result(sim, "dilation", "m", b->dilation);
@@ -552,7 +581,9 @@ box_analyze(HdemSim *ctx, const HdemSweep *sweep)
 static void
 box_destroy(void *data)
 {
-  host->free(data);
+  Box *b = data;
+  host->free(b->bin_sum);
+  host->free(b);
 }
 
 static const HdemMachineClass box_class = {
