@@ -14,7 +14,7 @@ project('hempdem', 'c',
 # host minor. The major is part of the entry symbol (hempdem_plugin_entry_v1).
 # ---------------------------------------------------------------------------
 abi_major = 1
-abi_minor = 0
+abi_minor = 1
 
 cc = meson.get_compiler('c')
 if get_option('native')

@@ -28,6 +28,7 @@ hdem_balls_clear(HdemBalls *b)
   g_free(b->clump);
   g_free(b->rel);
   g_free(b->flags);
+  g_free(b->pclass);
   g_free(b->doomed);
   g_free(b->index_of);
   hdem_balls_init(b);
@@ -56,6 +57,7 @@ balls_reserve(HdemBalls *b, gint64 need)
   GROW(clump, cap);
   GROW(rel, cap);
   GROW(flags, cap);
+  GROW(pclass, cap);
   GROW(doomed, cap);
   b->cap = cap;
 }
@@ -80,6 +82,7 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
   b->cluster[i] = -1;
   b->clump[i] = -1;
   b->flags[i] = 0;
+  b->pclass[i] = -1;
   b->doomed[i] = FALSE;
   return i;
 }
@@ -115,6 +118,7 @@ hdem_balls_sweep(HdemBalls *b, gint64 *map)
       MOVE(clump);
       MOVE3(rel);
       MOVE(flags);
+      MOVE(pclass);
       b->doomed[k] = FALSE;
       b->index_of[b->id[k]] = k;
     }
@@ -152,6 +156,7 @@ hdem_balls_permute(HdemBalls *b, const gint64 *order, gint64 *map)
   PERMUTE(clump);
   PERMUTE(rel);
   PERMUTE(flags);
+  PERMUTE(pclass);
   PERMUTE(doomed);
   for (gint64 k = 0; k < n; k++) {
     b->index_of[b->id[k]] = k;

@@ -26,6 +26,7 @@ typedef struct {
   int64_t *clump;      /* index of the clump the ball is a member of, -1 for none */
   double (*rel)[3];    /* clump members: centre in the clump's body frame (m) */
   uint32_t *flags;     /* HDEM_BALL_* */
+  int32_t *pclass;     /* particle class: index into HdemSim.classes, -1 for none */
   gboolean *doomed;    /* marked by ball_remove, swept at the end of the step */
   gint64 n_doomed;     /* balls marked for removal */
   gint64 *index_of;    /* index of the ball with id k, -1 once removed (length next_id) */
@@ -54,6 +55,15 @@ void hdem_balls_sweep(HdemBalls *b, gint64 *map);
 /* Reorders the balls: ball order[k] moves to index k (order is a
  * permutation of 0..n-1). Writes old->new into `map` if not NULL. */
 void hdem_balls_permute(HdemBalls *b, const gint64 *order, gint64 *map);
+/* Marks ball i for removal at the end of the step (idempotent). */
+static inline void
+hdem_balls_doom(HdemBalls *b, gint64 i)
+{
+  if (b->doomed[i]) return;
+  b->doomed[i] = TRUE;
+  b->n_doomed++;
+}
+
 /* Index of the ball with id `id`, or -1. */
 static inline gint64
 hdem_balls_index(const HdemBalls *b, gint64 id)

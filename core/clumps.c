@@ -70,6 +70,17 @@ hdem_clumps_add_member(HdemClumps *c, gint64 clump, int64_t ball_id)
 }
 
 void
+hdem_clumps_remove(HdemClumps *c, gint64 k, HdemBalls *balls)
+{
+  g_return_if_fail(k >= 0 && k < c->n);
+  for (gint64 m = c->start[k]; m < c->start[k + 1]; m++) {
+    gint64 i = hdem_balls_index(balls, g_array_index(c->member, int64_t, m));
+    if (i >= 0) hdem_balls_doom(balls, i);
+  }
+  c->released[k] = TRUE;
+}
+
+void
 hdem_clumps_update_spin(HdemClumps *c, gint64 k)
 {
   const double *q = c->q[k];

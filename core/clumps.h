@@ -28,7 +28,7 @@ typedef struct {
   int64_t *cluster;   /* cluster id the members will have after release, -1 */
   gint64 *start;      /* members: member[start[c] .. start[c+1]) hold ball ids */
   GArray *member;     /* int64_t ball ids, grouped per clump */
-  gboolean *released; /* dissolved into its balls */
+  gboolean *released; /* no longer a rigid body: dissolved into its balls, or removed */
 } HdemClumps;
 
 void hdem_clumps_init(HdemClumps *c);
@@ -39,6 +39,10 @@ void hdem_clumps_clear(HdemClumps *c);
 gint64 hdem_clumps_add(HdemClumps *c, const double x[3], const double q[4], const double I[3],
                        double mass, int64_t cluster);
 void hdem_clumps_add_member(HdemClumps *c, gint64 clump, int64_t ball_id);
+/* Removes clump k with its members: they are marked for removal in
+ * `balls` (swept at the end of the step) and the clump is inert from then
+ * on (released, as a dissolved clump is). */
+void hdem_clumps_remove(HdemClumps *c, gint64 k, HdemBalls *balls);
 /* w = R I^-1 R^T L for clump k. */
 void hdem_clumps_update_spin(HdemClumps *c, gint64 k);
 

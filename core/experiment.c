@@ -15,8 +15,8 @@ typedef struct {
   int64_t hempdem;
   const char *name;
   int64_t seed;
-  const HdemNode *plugins, *materials, *contacts, *bonds, *solver, *machine, *histories, *output,
-      *sweep;
+  const HdemNode *plugins, *materials, *contacts, *bonds, *solver, *machine, *outlets, *histories,
+      *output, *sweep;
 } TopLevel;
 
 #define T(f) offsetof(TopLevel, f)
@@ -37,6 +37,8 @@ static const HdemParam top_table[] = {
      "map of bond type name -> {model, params}"},
     {"solver", HDEM_PARAM_NODE, T(solver), NULL, OPT, 0, 0, 0, "time step, damping, gravity"},
     {"machine", HDEM_PARAM_NODE, T(machine), NULL, REQ, 0, 0, 0, "{plugin, params}"},
+    {"outlets", HDEM_PARAM_NODE, T(outlets), NULL, OPT, 0, 0, 0,
+     "list of {name, type: plane | region, ...}: pieces that cross one are recorded and removed"},
     {"histories", HDEM_PARAM_NODE, T(histories), NULL, OPT, 0, 0, 0, "extra quantities to record"},
     {"output", HDEM_PARAM_NODE, T(output), NULL, OPT, 0, 0, 0, "where and how often to write"},
     {"sweep", HDEM_PARAM_NODE, T(sweep), NULL, OPT, 0, 0, 0,
@@ -445,8 +447,10 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
   }
   ok = ok && setup_solver(sim, top.solver, error);
   ok = ok && setup_output(sim, top.output, error);
+  ok = ok && hdem_outlets_from_node(sim, top.outlets, error);
   if (ok) hdem_quantities_register_builtin(sim);
   ok = ok && setup_machine(sim, top.machine, reg, build, error);
+  if (ok && build) hdem_outflow_publish(sim); /* the outlets the machine added count too */
   if (ok && build) {
     guint nh = 0;
     for (guint m = 0; m < sim->n_contact_models; m++)

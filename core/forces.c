@@ -219,7 +219,12 @@ pair_flip(void *data, gint64 i, gint64 j)
 static gboolean
 neighbor_update(HdemSim *sim)
 {
-  if (!hdem_neighbor_needs_rebuild(&sim->nb, &sim->balls, &sim->walls)) return FALSE;
+  HdemRebuild need = hdem_neighbor_needs_rebuild(&sim->nb, &sim->balls, &sim->walls);
+  if (need == HDEM_REBUILD_NONE) return FALSE;
+  if (need == HDEM_REBUILD_WALLS && !sim->remap) {
+    hdem_neighbor_build_walls(&sim->nb, &sim->balls, &sim->walls);
+    return FALSE; /* the pair list, and so the time step's basis, is unchanged */
+  }
   if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) {
     gint64 *perm = hdem_sim_sort_balls(sim);
     if (perm && sim->remap) { /* old list -> after removals -> after sorting */
@@ -604,6 +609,7 @@ wall_loads(HdemSim *sim)
   }
   for (guint b = 0; b < W->bodies->len; b++) {
     HdemWall *body = hdem_walls_body(W, (gint32)b);
+    body->power_prev = body->power;
     body->power = -(body->force[0] * body->v[0] + body->force[1] * body->v[1] +
                     body->force[2] * body->v[2] + body->torque[0] * body->w[0] +
                     body->torque[1] * body->w[1] + body->torque[2] * body->w[2]);

@@ -170,6 +170,8 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
   }
   double solid = count * ball_volume / volume / (factor * factor * factor);
   gint64 attempts = g->max_attempts > 0 ? g->max_attempts : 2000;
+  const char *label = HDEM_STRUCT_HAS(g, HdemGenerate, particle_class) ? g->particle_class : NULL;
+  if (label && hdem_particle_class_intern(sim, label, error) < 0) return FALSE;
 
   Grid grid = {0};
   double lo[3], hi[3];
@@ -231,6 +233,7 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
     init.radius = rp;
     init.material = g->material;
     init.cluster = g->cluster;
+    init.particle_class = label;
     if (hdem_sim_add_ball(sim, &init, error) < 0)
       ok = FALSE;
     else
@@ -314,6 +317,8 @@ build_shape(const HdemPlace *p, HdemShape *s, GError **error)
 gboolean
 hdem_place(HdemSim *sim, HdemPlace *p, GError **error)
 {
+  const char *label = HDEM_STRUCT_HAS(p, HdemPlace, particle_class) ? p->particle_class : NULL;
+  if (label && hdem_particle_class_intern(sim, label, error) < 0) return FALSE;
   HdemShape shape = {0};
   if (!build_shape(p, &shape, error)) return FALSE;
   double rho;
@@ -415,6 +420,7 @@ hdem_place(HdemSim *sim, HdemPlace *p, GError **error)
       init.radius = shape.r[k];
       init.material = p->material;
       init.cluster = cluster;
+      init.particle_class = label;
       members[k] = hdem_sim_add_ball(sim, &init, error);
       ok = members[k] >= 0;
       if (ok) grid_add(&grid, x[k], shape.r[k]);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cluster.h"
+#include "screen.h"
 #include "sweep.h"
 #include "units.h"
 #include "wallspec.h"
@@ -274,6 +275,7 @@ ball_view(HdemSim *sim, HdemBallView *view)
   v.material = B->material;
   v.cluster = B->cluster;
   v.flags = B->flags;
+  v.particle_class = B->pclass;
   size_t size = view->struct_size ? MIN(view->struct_size, sizeof v) : sizeof v;
   v.struct_size = size;
   memcpy(view, &v, size);
@@ -380,8 +382,39 @@ wall_set_velocity(HdemSim *sim, int32_t w, const double v[3], const double omega
 {
   if (w < 0 || (guint)w >= sim->walls.bodies->len) return;
   HdemWall *b = hdem_walls_body(&sim->walls, w);
+  if (b->motion) hdem_walls_set_motion(&sim->walls, w, NULL, sim->time); /* cancels it */
   if (v) memcpy(b->v, v, sizeof b->v);
   if (omega) memcpy(b->w, omega, sizeof b->w);
+}
+
+static int
+wall_set_motion(HdemSim *sim, int32_t w, const HdemWallMotion *motion)
+{
+  if (w < 0 || (guint)w >= sim->walls.bodies->len)
+    return host_error(sim, "wall_set_motion: no wall %d", w);
+  HdemMotion *m = NULL;
+  if (motion) {
+    GError *e = NULL;
+    if (!(m = hdem_motion_new(motion, &e))) {
+      set_sim_error(sim, e);
+      return HDEM_ERROR;
+    }
+  }
+  hdem_walls_set_motion(&sim->walls, w, m, sim->time);
+  return HDEM_OK;
+}
+
+static int
+wall_add_screen(HdemSim *sim, int32_t wall, HdemScreen *screen)
+{
+  if (wall < 0 || (guint)wall >= sim->walls.bodies->len)
+    return host_error(sim, "wall_add_screen: no wall %d", wall);
+  if (wall != (int32_t)sim->walls.bodies->len - 1)
+    return host_error(sim, "wall_add_screen: wires go to the newest wall only");
+  GError *e = NULL;
+  if (hdem_walls_add_screen(&sim->walls, wall, screen, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
 }
 
 /* ---------------- quantities and results ---------------- */
@@ -587,6 +620,75 @@ linear_fit(const double *x, const double *y, size_t n, int through_origin, doubl
   return HDEM_OK;
 }
 
+/* ---------------- outlets and particle classes ---------------- */
+
+static int32_t
+outlet_add(HdemSim *sim, const HdemOutlet *outlet)
+{
+  GError *e = NULL;
+  gint32 k = hdem_outlet_add(sim, outlet, &e);
+  if (k < 0) set_sim_error(sim, e);
+  return k;
+}
+
+static int
+outlets_from_node(HdemSim *sim, const HdemNode *seq)
+{
+  GError *e = NULL;
+  if (hdem_outlets_from_node(sim, seq, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
+static int64_t
+outflow_count(HdemSim *sim)
+{
+  return sim->outflow->len;
+}
+
+static int
+outflow_record(HdemSim *sim, int64_t k, HdemOutflowRecord *out)
+{
+  if (!out || k < 0 || k >= (int64_t)sim->outflow->len)
+    return host_error(sim, "outflow_record: no record %" G_GINT64_FORMAT " (%u so far)", (gint64)k,
+                      sim->outflow->len);
+  HdemOutflowRecord r = g_array_index(sim->outflow, HdemOutflowRecord, k);
+  size_t size = out->struct_size ? MIN(out->struct_size, sizeof r) : sizeof r;
+  r.struct_size = size;
+  memcpy(out, &r, size);
+  return HDEM_OK;
+}
+
+static double
+outflow_mass(HdemSim *sim, int32_t outlet, int32_t particle_class)
+{
+  return hdem_outflow_mass(sim, outlet, particle_class);
+}
+
+static double
+domain_mass(HdemSim *sim)
+{
+  return hdem_domain_mass(sim);
+}
+
+static int32_t
+particle_class_find(HdemSim *sim, const char *name)
+{
+  return hdem_particle_class_find(sim, name);
+}
+
+static int32_t
+particle_class_count(HdemSim *sim)
+{
+  return (int32_t)sim->classes->len;
+}
+
+static const char *
+particle_class_name(HdemSim *sim, int32_t k)
+{
+  return k >= 0 && (guint)k < sim->classes->len ? g_ptr_array_index(sim->classes, k) : NULL;
+}
+
 /* ---------------- the table ---------------- */
 
 static const HdemHost host_table = {
@@ -633,6 +735,8 @@ static const HdemHost host_table = {
     .wall_name = wall_name,
     .wall_state = wall_state,
     .wall_set_velocity = wall_set_velocity,
+    .wall_set_motion = wall_set_motion,
+    .wall_add_screen = wall_add_screen,
     .quantity_add = quantity_add,
     .result = result,
     .energy = energy,
@@ -653,6 +757,15 @@ static const HdemHost host_table = {
     .sweep_param = hdem_sweep_param,
     .sweep_result = hdem_sweep_result,
     .analysis = hdem_sweep_analysis,
+    .outlet_add = outlet_add,
+    .outlets_from_node = outlets_from_node,
+    .outflow_count = outflow_count,
+    .outflow_record = outflow_record,
+    .outflow_mass = outflow_mass,
+    .domain_mass = domain_mass,
+    .particle_class_find = particle_class_find,
+    .particle_class_count = particle_class_count,
+    .particle_class_name = particle_class_name,
 };
 
 const HdemHost *

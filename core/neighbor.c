@@ -35,30 +35,35 @@ hdem_neighbor_clear(HdemNeighbor *nb)
   pairlist_clear(&nb->pairs);
   pairlist_clear(&nb->walls);
   g_free(nb->x0);
+  g_free(nb->xw);
   g_free(nb->r0);
   g_free(nb->cell_start);
   g_free(nb->cell_ball);
   memset(nb, 0, sizeof *nb);
 }
 
-gboolean
+HdemRebuild
 hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const HdemWalls *w)
 {
-  if (nb->builds == 0 || b->n != nb->n0) return TRUE;
-  double max_ball = 0.0;
+  if (nb->builds == 0 || b->n != nb->n0) return HDEM_REBUILD_ALL;
+  double max_ball = 0.0, max_wall = 0.0; /* since the full / the ball-wall build (m) */
   for (gint64 i = 0; i < b->n; i++) {
+    double grown = MAX(0.0, b->radius[i] - nb->r0[i]);
     double dx = b->x[i][0] - nb->x0[i][0];
     double dy = b->x[i][1] - nb->x0[i][1];
     double dz = b->x[i][2] - nb->x0[i][2];
-    double d = sqrt(dx * dx + dy * dy + dz * dz) + MAX(0.0, b->radius[i] - nb->r0[i]);
-    if (d > max_ball) max_ball = d;
+    max_ball = MAX(max_ball, sqrt(dx * dx + dy * dy + dz * dz) + grown);
+    dx = b->x[i][0] - nb->xw[i][0];
+    dy = b->x[i][1] - nb->xw[i][1];
+    dz = b->x[i][2] - nb->xw[i][2];
+    max_wall = MAX(max_wall, sqrt(dx * dx + dy * dy + dz * dz) + grown);
   }
-  if (2.0 * max_ball > nb->skin) return TRUE;
+  if (2.0 * max_ball > nb->skin) return HDEM_REBUILD_ALL;
   for (guint k = 0; k < w->bodies->len; k++) {
     const HdemWall *body = hdem_walls_body(w, (gint32)k);
-    if (max_ball + body->moved > nb->skin) return TRUE;
+    if (max_wall + body->moved > nb->skin) return HDEM_REBUILD_WALLS;
   }
-  return FALSE;
+  return HDEM_REBUILD_NONE;
 }
 
 /* Finds entry (row, partner) in a list whose rows are sorted; -1 if absent. */
@@ -155,9 +160,9 @@ typedef struct {
   HdemNeighbor *nb;
   const HdemBalls *b;
   HdemWalls *w;
-  double h;     /* m: cell edge, >= the largest cut-off distance */
-  gint64 mask;  /* buckets - 1 (a power of two) */
-  double skin;  /* m */
+  double h;    /* m: cell edge, >= the largest cut-off distance */
+  gint64 mask; /* buckets - 1 (a power of two) */
+  double skin; /* m */
 } BuildCtx;
 
 /* The grid is hashed: cell (cx, cy, cz) = floor(x / h) goes to one of a
@@ -221,25 +226,20 @@ pair_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
   }
 }
 
-/* Wall primitives within the skin of each ball. */
+/* Wall primitives within the skin of each ball, in increasing index (the
+ * bodies' grids prune, the exact test decides: as a loop over all). */
 static void
 wall_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partners)
 {
   const HdemBalls *b = c->b;
-  guint n_prims = c->w->prims->len;
+  GArray *scratch = g_array_new(FALSE, FALSE, sizeof(int32_t));
   for (gint64 i = lo; i < hi; i++) {
     guint before = partners->len;
-    for (guint p = 0; p < n_prims; p++) {
-      double dist, normal[3];
-      if (hdem_primitive_query(&g_array_index(c->w->prims, HdemPrimitive, p), b->x[i], b->radius[i],
-                               c->skin, &dist, normal)) {
-        int32_t pp = (int32_t)p;
-        g_array_append_val(partners, pp);
-      }
-    }
+    hdem_walls_candidates(c->w, b->x[i], b->radius[i], c->skin, partners, scratch);
     gint64 len = partners->len - before;
     g_array_append_val(lens, len);
   }
+  g_array_free(scratch, TRUE);
 }
 
 /* Runs `rows` over contiguous blocks of rows on the threads and joins the
@@ -267,6 +267,22 @@ build_rows(const BuildCtx *c, RowsFn rows, GArray **lens_out, GArray **partners_
   *partners_out = parts[0];
   g_free(lens);
   g_free(parts);
+}
+
+/* The ball-wall list from the present positions; its reference positions
+ * and the bodies' displacement counters start again. */
+static void
+wall_list_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64 *map)
+{
+  BuildCtx ctx = {nb, b, w, 0.0, 0, nb->skin};
+  GArray *row_len, *partners;
+  hdem_walls_index_update(w);
+  build_rows(&ctx, wall_rows, &row_len, &partners);
+  pairlist_install(&nb->walls, b->n, row_len, partners, map, FALSE, NULL, NULL);
+  g_array_free(row_len, TRUE);
+  nb->xw = g_realloc_n(nb->xw, (gsize)MAX(b->n, 1), sizeof(double[3]));
+  memcpy(nb->xw, b->x, sizeof(double[3]) * (gsize)b->n);
+  for (guint k = 0; k < w->bodies->len; k++) hdem_walls_body(w, (gint32)k)->moved = 0.0;
 }
 
 void
@@ -307,9 +323,7 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
   build_rows(&ctx, pair_rows, &row_len, &partners);
   pairlist_install(&nb->pairs, n, row_len, partners, map, TRUE, flip, flip_data);
   g_array_free(row_len, TRUE);
-  build_rows(&ctx, wall_rows, &row_len, &partners);
-  pairlist_install(&nb->walls, n, row_len, partners, map, FALSE, NULL, NULL);
-  g_array_free(row_len, TRUE);
+  wall_list_build(nb, b, w, map);
 
   /* --- reference state for the rebuild test --- */
   nb->x0 = g_realloc_n(nb->x0, (gsize)MAX(n, 1), sizeof(double[3]));
@@ -318,10 +332,14 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
   memcpy(nb->r0, b->radius, sizeof(double) * (gsize)n);
   nb->n0 = n;
   nb->builds++;
-  for (guint k = 0; k < w->bodies->len; k++) {
-    HdemWall *body = hdem_walls_body(w, (gint32)k);
-    body->moved = 0.0;
-  }
+}
+
+void
+hdem_neighbor_build_walls(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w)
+{
+  g_return_if_fail(nb->builds > 0 && b->n == nb->n0);
+  wall_list_build(nb, b, w, NULL);
+  nb->wall_builds++;
 }
 
 gint64

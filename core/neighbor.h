@@ -28,7 +28,7 @@ typedef struct {
   int32_t *j;        /* partner: ball index (pairs) or primitive index (walls) */
   int32_t *i;        /* row of each entry (derived, for loops over entries) */
   guint n_hist;      /* history columns */
-  double *hist; /* n_hist values per entry: hist[k * n_hist + f] */
+  double *hist;      /* n_hist values per entry: hist[k * n_hist + f] */
   uint8_t *touching; /* 1 while the pair is in contact */
   /* transposed index (ball-ball only): col[cstart[b] .. cstart[b+1]) are the
    * entries whose j == b, in increasing entry order */
@@ -41,9 +41,11 @@ typedef struct {
   HdemPairList pairs; /* ball-ball */
   HdemPairList walls; /* ball-primitive */
   double (*x0)[3];    /* positions at the last rebuild (m) */
+  double (*xw)[3];    /* positions at the last build of the ball-wall list (m) */
   double *r0;         /* radii at the last rebuild (m) */
   gint64 n0;          /* balls at the last rebuild */
   gint64 builds;      /* rebuilds so far */
+  gint64 wall_builds; /* rebuilds of the ball-wall list alone (a wall moved) */
   int threads;        /* threads the build may use */
   /* cell grid scratch */
   gint64 *cell_start, *cell_ball;
@@ -53,10 +55,19 @@ typedef struct {
 void hdem_neighbor_init(HdemNeighbor *nb, guint n_hist_pairs, guint n_hist_walls);
 void hdem_neighbor_clear(HdemNeighbor *nb);
 
-/* TRUE when some ball moved (plus grew) by more than skin/2 since the last
- * rebuild, the ball count changed, or a wall moved by more than skin/2. */
-gboolean hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b,
-                                     const HdemWalls *w);
+typedef enum {
+  HDEM_REBUILD_NONE = 0,
+  HDEM_REBUILD_WALLS, /* the ball-wall list only */
+  HDEM_REBUILD_ALL
+} HdemRebuild;
+
+/* ALL when some ball moved (plus grew) by more than skin/2 since the last
+ * rebuild or the ball count changed; WALLS when a wall body's largest
+ * displacement plus the largest ball displacement, both since the last
+ * build of the ball-wall list, exceed the skin (a fast rotor then costs a
+ * rebuild of the ball-wall list, not of the pair list); NONE otherwise. */
+HdemRebuild hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b,
+                                        const HdemWalls *w);
 
 /* Which history fields of the pair (i, j) (new indices) are negated when the
  * pair's order is reversed; NULL = none. */
@@ -68,6 +79,10 @@ typedef const gboolean *(*HdemFlipFn)(void *data, gint64 i, gint64 j);
  * change. Ball-wall entries never reverse. */
 void hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64 *map,
                          HdemFlipFn flip, void *flip_data);
+
+/* Rebuilds the ball-wall list alone (balls neither removed nor reordered
+ * since the last full rebuild), carrying the history of touching entries. */
+void hdem_neighbor_build_walls(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w);
 
 /* Brute-force reference of the ball-ball half list (tests): returns the
  * number of pairs and fills `out` (2 per pair, sorted) if not NULL. */

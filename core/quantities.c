@@ -96,10 +96,11 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
              hdem_sim_potential_energy(sim);
       break;
     case Q_BALANCE:
-      /* mechanical energy + dissipated - work put in: constant when the books balance */
+      /* mechanical energy + dissipated + carried out through outlets - work put in:
+       * constant when the books balance */
       *out = hdem_sim_kinetic_energy(sim) + sim->e_strain + sim->e_bond +
-             hdem_sim_potential_energy(sim) + sim->e_damping + sim->e_contact_dissipation -
-             sim->e_boundary;
+             hdem_sim_potential_energy(sim) + sim->e_damping + sim->e_contact_dissipation +
+             sim->e_outflow - sim->e_boundary;
       break;
     case Q_CONTACTS:
       *out = (double)sim->contacts;

@@ -242,6 +242,7 @@ hdem_results_create(const char *path, GError **error)
   res->acpl = H5Pcreate(H5P_ATTRIBUTE_CREATE);
   if (fapl < 0 || res->lcpl < 0 || res->acpl < 0 ||
       H5Pset_char_encoding(res->lcpl, H5T_CSET_UTF8) < 0 ||
+      H5Pset_create_intermediate_group(res->lcpl, 1) < 0 || /* tables at deeper paths */
       H5Pset_char_encoding(res->acpl, H5T_CSET_UTF8) < 0 ||
       /* The earliest format that can hold the data, never one newer than
        * 1.10 (Debian's h5py). It also keeps the superblock below version 3,
@@ -547,6 +548,29 @@ hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gsize n_col
   for (gsize c = 0; ok && c < n_cols; c++)
     ok = write_dataset(res, group, path, names[c], H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, FALSE, n_rows,
                        columns[c], error);
+  H5Gclose(group);
+  return ok;
+}
+
+gboolean
+hdem_results_strings(HdemResults *res, const char *path, const char *name, gsize n,
+                     const char *const *strings, GError **error)
+{
+  g_return_val_if_fail(res != NULL && path != NULL && path[0] == '/' && name != NULL, FALSE);
+  if (!check_link_name(res, "dataset", name, error)) return FALSE;
+  htri_t exists = H5Lexists(res->file, path, H5P_DEFAULT);
+  hid_t group = exists > 0 ? H5Gopen2(res->file, path, H5P_DEFAULT)
+                           : H5Gcreate2(res->file, path, res->lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) {
+    set_hdf5_error(error, res->path, "cannot open or create group %s", path);
+    return FALSE;
+  }
+  if (H5Lexists(group, name, H5P_DEFAULT) > 0) H5Ldelete(group, name, H5P_DEFAULT);
+  hid_t str = utf8_string_type();
+  gboolean ok = str >= 0;
+  if (!ok) set_hdf5_error(error, res->path, "cannot describe the strings %s/%s", path, name);
+  ok = ok && write_dataset(res, group, path, name, str, str, FALSE, n, strings, error);
+  if (str >= 0) H5Tclose(str);
   H5Gclose(group);
   return ok;
 }

@@ -10,6 +10,9 @@
  *   /walls/<name>/             primitives: type int32, p/n/u/q float64 (K, 3), a/b/side
  *   /config                    attribute `yaml`: the resolved experiment
  *   /summary                   one float64 attribute per scalar result (+ `<name>.unit`)
+ *   tables (hdem_results_table): a group of float64 columns, e.g. /bonds/breaks,
+ *                              /fragments, /outflow/records (with string lists such as
+ *                              /outflow/outlets, hdem_results_strings)
  *
  * The file is created new (truncating), flushed after every append batch so
  * that after a crash the file holds everything up to the last flush. All the
@@ -95,6 +98,12 @@ gboolean hdem_results_summary(HdemResults *res, const char *name, double value, 
  * intermediate groups created; an existing group is replaced). */
 gboolean hdem_results_table(HdemResults *res, const char *path, gsize n_rows, gsize n_cols,
                             const char *const *names, const double *const *columns, GError **error);
+
+/* A 1-D dataset `name` of n UTF-8 strings (variable length) in group `path`
+ * (absolute; created with its parents when missing; an existing dataset of
+ * that name is replaced). */
+gboolean hdem_results_strings(HdemResults *res, const char *path, const char *name, gsize n,
+                              const char *const *strings, GError **error);
 
 gboolean hdem_results_flush(HdemResults *res, GError **error);
 

@@ -270,6 +270,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     hdem_propagate_prefixed(&e, se, "machine %s, summarize: ", mc->name);
     run_ok = FALSE;
   }
+  hdem_outflow_summarize(sim); /* what passed, also when the run failed on the way */
   if (sim->worst_overlap_ratio > sim->max_overlap_warn)
     hdem_sim_warn(sim,
                   "max overlap %.1f%% of radius at t=%g s (%" G_GINT64_FORMAT
@@ -283,6 +284,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
         hdem_histories_flush(sim, res, &fe) &&
         (!run_ok || snapshot_at == sim->step || hdem_snapshot_write(sim, res, snapshots++, &fe));
     flushed = flushed && hdem_breakage_write(sim, res, &fe);
+    flushed = flushed && hdem_outflow_write(sim, res, &fe);
     for (guint k = 0; flushed && k < sim->results->len; k++) {
       const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
       flushed = hdem_results_summary(res, r->name, r->value, r->unit, &fe);

@@ -82,6 +82,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
   sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
+  hdem_outflow_init(sim);
   return sim;
 }
 
@@ -109,6 +110,7 @@ hdem_sim_free(HdemSim *sim)
   g_array_free(sim->growths, TRUE);
   g_array_free(sim->chunks_walls, TRUE);
   g_array_free(sim->chunks_bonds, TRUE);
+  hdem_outflow_clear(sim);
   hdem_neighbor_clear(&sim->nb);
   hdem_bonds_clear(&sim->bonds);
   hdem_clumps_clear(&sim->clumps);
@@ -433,7 +435,7 @@ drift(HdemSim *sim, double dt)
     hdem_clumps_update_spin(C, c);
     clump_members_follow(sim, c, TRUE);
   }
-  hdem_walls_move(&sim->walls, dt);
+  hdem_walls_move(&sim->walls, sim->time + dt, dt);
 }
 
 static gboolean
@@ -517,9 +519,13 @@ hdem_sim_step(HdemSim *sim, GError **error)
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
   for (guint b = 0; b < sim->walls.bodies->len; b++) {
     HdemWall *body = hdem_walls_body(&sim->walls, (gint32)b);
-    body->work += body->power * dt;
-    sim->e_boundary += body->power * dt;
+    double dw = 0.5 * (body->power_prev + body->power) * dt; /* trapezoidal, as Verlet's kick */
+    body->work += dw;
+    sim->e_boundary += dw;
   }
+  if (!hook(sim, mc->end_of_step, "end_of_step", error)) return FALSE;
+  /* pieces beyond an outlet leave; then every removal of this step is swept */
+  if (!hdem_outflow_step(sim, error)) return FALSE;
   if (sim->balls.n_doomed > 0) {
     gint64 old_n = sim->balls.n;
     gint64 *map = g_new(gint64, old_n);
@@ -533,7 +539,7 @@ hdem_sim_step(HdemSim *sim, GError **error)
       sim->remap = map;
     }
   }
-  return hook(sim, mc->end_of_step, "end_of_step", error);
+  return TRUE;
 }
 
 /* ---------------- balls ---------------- */
@@ -570,11 +576,20 @@ hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error)
     }
     mass = rho * 4.0 / 3.0 * G_PI * init->radius * init->radius * init->radius;
   }
+  gint32 pclass = -1;
+  if (HDEM_STRUCT_HAS(init, HdemBallInit, particle_class) && init->particle_class) {
+    GError *e = NULL;
+    if ((pclass = hdem_particle_class_intern(sim, init->particle_class, &e)) < 0) {
+      hdem_propagate_prefixed(error, e, "ball_add: ");
+      return -1;
+    }
+  }
   gint64 i = hdem_balls_append(&sim->balls, init->position, init->radius, mass, init->material);
   memcpy(sim->balls.v[i], init->velocity, sizeof(double[3]));
   memcpy(sim->balls.w[i], init->angular_velocity, sizeof(double[3]));
   sim->balls.cluster[i] = init->cluster;
   sim->balls.flags[i] = init->flags;
+  sim->balls.pclass[i] = pclass;
   hdem_sim_use_material(sim, init->material, FALSE);
   return i;
 }
@@ -598,8 +613,8 @@ hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes)
 {
   const HdemBalls *B = &sim->balls;
   /* per ball: id, x, v, w, f, t, radius, mass, inertia, material, cluster, clump, rel,
-   * flags, doomed, index_of, neighbour x0 and r0 */
-  gsize per_ball = 8 + 6 * 24 + 3 * 8 + 4 + 8 + 8 + 24 + 4 + sizeof(gboolean) + 8 + 24 + 8;
+   * flags, pclass, doomed, index_of, neighbour x0 and r0 */
+  gsize per_ball = 8 + 6 * 24 + 3 * 8 + 4 + 8 + 8 + 24 + 4 + 4 + sizeof(gboolean) + 8 + 24 + 8;
   *ball_bytes = (gint64)per_ball * B->cap;
   const HdemPairList *P = &sim->nb.pairs, *W = &sim->nb.walls;
   /* per entry: j, i, touching, history, 9 result slots; per row: start (+ cstart); col */

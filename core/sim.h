@@ -11,6 +11,7 @@
 #include "config.h"
 #include "materials.h"
 #include "neighbor.h"
+#include "outflow.h"
 #include "params.h"
 #include "registry.h"
 #include "rng.h"
@@ -150,12 +151,12 @@ struct HdemSim {
   gboolean pairs_dirty;    /* a new material appeared: pair tables need updating */
 
   /* per-entry results of the force phase */
-  double *pair_f;              /* 6 per ball-ball entry: F on i, moment on j */
-  double *wall_f;              /* 6 per ball-wall entry: F on the ball, moment on the wall
-                                  beyond (x_ball - pivot) x (-F) */
+  double *pair_f; /* 6 per ball-ball entry: F on i, moment on j */
+  double *wall_f; /* 6 per ball-wall entry: F on the ball, moment on the wall
+                     beyond (x_ball - pivot) x (-F) */
   GArray *chunks_pairs, *chunks_walls, *chunks_bonds; /* gint64: chunk bounds (rows or bonds) */
   gint64 pair_f_cap, wall_f_cap;
-  HdemHot *hot;                /* packed copy of the balls for the contact loops */
+  HdemHot *hot; /* packed copy of the balls for the contact loops */
   gint64 hot_cap;
   HdemBatchBuf **batch; /* one per model (thread 0) */
 
@@ -187,9 +188,19 @@ struct HdemSim {
   gboolean warned_unmodelled;   /* the "no contact model for this pair" warning was given */
   gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
   gint64 next_cluster;
-  GArray *growths;             /* HdemGrowth still in progress */          /* cluster id given to the next cluster or clump */
-  gint64 sort_every;            /* reorder balls in space every this many rebuilds, 0 never */
-  gboolean dt_stale;            /* the automatic time step must be re-estimated */
+  GArray *growths;
+      /* HdemGrowth still in progress */ /* cluster id given to the next cluster or clump */
+  gint64 sort_every; /* reorder balls in space every this many rebuilds, 0 never */
+  gboolean dt_stale; /* the automatic time step must be re-estimated */
+
+  /* leaving the domain (outflow.c) */
+  GArray *outlets;         /* HdemOutletState, in the order declared */
+  GArray *outflow;         /* HdemOutflowRecord of every piece that left, in leaving order */
+  GPtrArray *classes;      /* char *: particle-class labels; balls.pclass indexes them */
+  double e_outflow;        /* J: kinetic + potential energy carried out by pieces that left */
+  guint32 *outflow_mark;   /* per ball: stamp of the last outflow search that visited it */
+  gint64 outflow_mark_cap; /* allocated length of outflow_mark */
+  guint32 outflow_stamp;   /* stamp of the current outflow search */
 
   HdemOutputSettings output;
   double loop_time; /* wall-clock seconds spent in the step loop */

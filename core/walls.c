@@ -19,7 +19,12 @@ void
 hdem_walls_clear(HdemWalls *w)
 {
   if (!w->bodies) return;
-  for (guint i = 0; i < w->bodies->len; i++) g_free(hdem_walls_body(w, (gint32)i)->name);
+  for (guint i = 0; i < w->bodies->len; i++) {
+    HdemWall *b = hdem_walls_body(w, (gint32)i);
+    g_free(b->name);
+    hdem_motion_free(b->motion);
+    hdem_wall_index_free(b->index);
+  }
   g_array_free(w->bodies, TRUE);
   g_array_free(w->prims0, TRUE);
   g_array_free(w->prims, TRUE);
@@ -85,11 +90,48 @@ hdem_walls_find(const HdemWalls *w, const char *name)
   return -1;
 }
 
+/* Refreshes the world primitives of body b from its pose. */
+static void
+place_prims(HdemWalls *w, const HdemWall *b)
+{
+  HdemPrimitive *p0 = &g_array_index(w->prims0, HdemPrimitive, b->first_prim);
+  HdemPrimitive *p = &g_array_index(w->prims, HdemPrimitive, b->first_prim);
+  for (guint k = 0; k < b->n_prims; k++)
+    hdem_primitive_transform(&p0[k], b->q, b->pivot0, b->d, &p[k]);
+}
+
+/* A prescribed motion: the pose at t in closed form. */
+static void
+move_prescribed(HdemWalls *w, HdemWall *b, double t)
+{
+  double q[4], c[3];
+  hdem_motion_pose(b->motion, t, q, c, b->v, b->w);
+  double angle = hdem_motion_angle(b->motion, t - b->motion->start);
+  double step2 = 0.0;
+  for (int k = 0; k < 3; k++) {
+    double dk = c[k] - b->pivot0[k];
+    step2 += (dk - b->d[k]) * (dk - b->d[k]);
+    b->d[k] = dk;
+  }
+  double turn = fabs(angle - b->motion_angle);
+  b->motion_angle = angle;
+  if (step2 == 0.0 && turn == 0.0) return;
+  b->moving = TRUE;
+  memcpy(b->q, q, sizeof b->q);
+  /* every point of the body is within `extent` of the reference point */
+  b->moved += sqrt(step2) + (turn > 0.0 ? (b->unbounded ? HUGE_VAL : turn * b->extent) : 0.0);
+  place_prims(w, b);
+}
+
 void
-hdem_walls_move(HdemWalls *w, double dt)
+hdem_walls_move(HdemWalls *w, double t, double dt)
 {
   for (guint i = 0; i < w->bodies->len; i++) {
     HdemWall *b = hdem_walls_body(w, (gint32)i);
+    if (b->motion) {
+      move_prescribed(w, b, t);
+      continue;
+    }
     double vn = sqrt(b->v[0] * b->v[0] + b->v[1] * b->v[1] + b->v[2] * b->v[2]);
     double wn = sqrt(b->w[0] * b->w[0] + b->w[1] * b->w[1] + b->w[2] * b->w[2]);
     if (vn == 0.0 && wn == 0.0) continue;
@@ -97,11 +139,27 @@ hdem_walls_move(HdemWalls *w, double dt)
     for (int k = 0; k < 3; k++) b->d[k] += b->v[k] * dt;
     if (wn > 0.0) hdem_quat_integrate(b->q, b->w, dt);
     b->moved += vn * dt + (wn > 0.0 ? (b->unbounded ? HUGE_VAL : wn * dt * b->extent) : 0.0);
-    HdemPrimitive *p0 = &g_array_index(w->prims0, HdemPrimitive, b->first_prim);
-    HdemPrimitive *p = &g_array_index(w->prims, HdemPrimitive, b->first_prim);
-    for (guint k = 0; k < b->n_prims; k++)
-      hdem_primitive_transform(&p0[k], b->q, b->pivot0, b->d, &p[k]);
+    place_prims(w, b);
   }
+}
+
+void
+hdem_walls_set_motion(HdemWalls *w, gint32 index, HdemMotion *m, double now)
+{
+  HdemWall *b = hdem_walls_body(w, index);
+  hdem_motion_free(b->motion);
+  b->motion = m;
+  b->motion_angle = 0.0;
+  memset(b->v, 0, sizeof b->v);
+  memset(b->w, 0, sizeof b->w);
+  if (!m) return;
+  m->t_set = now;
+  memcpy(m->q_set, b->q, sizeof m->q_set);
+  for (int k = 0; k < 3; k++) m->c_set[k] = b->pivot0[k] + b->d[k];
+  if (isnan(m->point[0])) memcpy(m->point, m->c_set, sizeof m->point);
+  b->motion_angle = hdem_motion_angle(m, now - m->start);
+  double q[4], c[3];
+  hdem_motion_pose(m, now, q, c, b->v, b->w); /* the pose is the present one */
 }
 
 void

@@ -3,6 +3,8 @@
 
 #include <glib.h>
 #include "hempdem-plugin.h"
+#include "motion.h"
+#include "wallindex.h"
 
 G_BEGIN_DECLS
 
@@ -17,20 +19,26 @@ typedef struct {
   double w[3];               /* angular velocity about the reference point (rad/s) */
   double force[3];           /* load exerted by the balls on the body (N) */
   double torque[3];          /* moment of that load about the reference point (N m) */
-  double power;              /* rate of work done by the body on the balls (W) */  double work;                /* time integral of power (J) */
-  gint64 contacts;             /* balls touching the body in the last evaluation */
+  double power;              /* rate of work done by the body on the balls (W) */
+  double power_prev;         /* power of the evaluation before (W): work is trapezoidal */
+  double work;               /* time integral of power (J) */
+  gint64 contacts;           /* balls touching the body in the last evaluation */
   double extent;             /* largest distance of a bounded primitive from pivot0 (m) */
   gboolean unbounded;        /* has a plane: any rotation forces a neighbour rebuild */
   gboolean moving;           /* v or w non-zero at some time since the last rebuild */
   double moved;              /* largest displacement of any of its points since the
                                 last neighbour rebuild (m) */
+  HdemMotion *motion;        /* prescribed motion (owned), NULL: v and w stay as set */
+  double motion_angle;       /* rad: the motion's rotation angle at the current pose */
+  HdemWallIndex *index;      /* grid over its primitives (owned), NULL when not needed */
 } HdemWall;
 
-typedef struct {
+typedef struct HdemWalls {
   GArray *bodies;    /* HdemWall */
   GArray *prims0;    /* HdemPrimitive as built (body frame at build time) */
   GArray *prims;     /* HdemPrimitive at the current pose (world) */
   GArray *prim_body; /* int32_t: body of each primitive */
+  gboolean no_index; /* search every primitive (the reference, for tests and timing) */
 } HdemWalls;
 
 void hdem_walls_init(HdemWalls *w);
@@ -44,8 +52,15 @@ hdem_walls_body(const HdemWalls *w, gint32 i)
 {
   return &g_array_index(w->bodies, HdemWall, i);
 }
-/* Advances every moving body by dt and refreshes its world primitives. */
-void hdem_walls_move(HdemWalls *w, double dt);
+/* Advances every moving body by dt to time t (s, the time after the move)
+ * and refreshes its world primitives: a body with a prescribed motion
+ * takes its pose and velocities at t from it, the others integrate v and w. */
+void hdem_walls_move(HdemWalls *w, double t, double dt);
+/* Gives body `b` a prescribed motion (NULL: none, and the body stops) that
+ * continues from its pose at time `now`; takes ownership of `m`, fills its
+ * pose fields (and its axis point, when NAN, with the body's pivot) and
+ * sets v and w to the commanded ones at `now`. */
+void hdem_walls_set_motion(HdemWalls *w, gint32 b, HdemMotion *m, double now);
 /* Velocity of body `b` at world point x (m/s). */
 void hdem_walls_point_velocity(const HdemWall *b, const double x[3], double out[3]);
 /* Body state for the host API. */

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "screen.h"
 #include "units.h"
 
 typedef struct {
@@ -22,9 +23,17 @@ typedef struct {
   double inner_radius;        /* disc: radius of the hole (m), 0 = none */
   int side;                   /* cylinder: 0 inner, 1 outer */
   double a[3], b[3];          /* segment ends (m) */
+  const HdemNode *motion;     /* prescribed motion map, NULL = none */
+  int shape;                  /* screen: 0 flat, 1 cylinder */
+  double opening;             /* screen: clear gap between wires (m) */
+  double wire_diameter;       /* screen (m) */
+  int64_t ring_segments;      /* screen: wires per ring, 0 = automatic */
+  int frame;                  /* flat screen: wires along the outline */
 } WallSpec;
 
-static const char *const wall_types[] = {"plane", "rectangle", "disc", "cylinder", "segment", NULL};
+static const char *const wall_types[] = {"plane",   "rectangle", "disc", "cylinder",
+                                         "segment", "screen",    NULL};
+static const char *const screen_shapes[] = {"flat", "cylinder", NULL};
 static const char *const sides[] = {"inner", "outer", NULL};
 
 #define O(f) offsetof(WallSpec, f)
@@ -66,9 +75,19 @@ static const char *const sides[] = {"inner", "outer", NULL};
        0,                                                                                          \
        0,                                                                                          \
        "constant angular velocity about pivot"},                                                   \
+      {"pivot",                                                                                    \
+       HDEM_PARAM_VEC3,                                                                            \
+       O(pivot),                                                                                   \
+       "m",                                                                                        \
+       HDEM_OPTIONAL,                                                                              \
+       0,                                                                                          \
+       0,                                                                                          \
+       0,                                                                                          \
+       "centre of rotation and reference point for wall.torque (default: the primitive's point)"}, \
   {                                                                                                \
-    "pivot", HDEM_PARAM_VEC3, O(pivot), "m", HDEM_OPTIONAL, 0, 0, 0,                               \
-        "centre of rotation and reference point for wall.torque (default: the primitive's point)"  \
+    "motion", HDEM_PARAM_NODE, O(motion), NULL, HDEM_OPTIONAL, 0, 0, 0,                            \
+        "prescribed motion: {rotate: {axis, point, speed, ramp}, translate: {velocity, x, y, z}, " \
+        "start}"                                                                                   \
   }
 #define POS 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE
 
@@ -108,8 +127,199 @@ static const HdemParam segment_table[] = {
     {"b", HDEM_PARAM_VEC3, O(b), "m", NULL, 0, 0, 0, "second end"},
     {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "wire radius"},
     {NULL}};
-static const HdemParam *const tables[] = {plane_table, rectangle_table, disc_table, cylinder_table,
-                                          segment_table};
+#define SCREEN_COMMON                                                                              \
+  COMMON,                                                                                          \
+      {"shape", HDEM_PARAM_CHOICE, O(shape), NULL, NULL, 0, 0, 0, "screen shape", screen_shapes},  \
+      {"opening",                                                                                  \
+       HDEM_PARAM_DOUBLE,                                                                          \
+       O(opening),                                                                                 \
+       "m",                                                                                        \
+       NULL,                                                                                       \
+       POS,                                                                                        \
+       "clear gap between neighbouring parallel wires"},                                           \
+      {"wire_diameter", HDEM_PARAM_DOUBLE, O(wire_diameter), "m", NULL, POS, "wire diameter"},     \
+      {"u",                                                                                        \
+       HDEM_PARAM_VEC3,                                                                            \
+       O(u),                                                                                       \
+       "1",                                                                                        \
+       "[0, 0, 0]",                                                                                \
+       0,                                                                                          \
+       0,                                                                                          \
+       0,                                                                                          \
+       "direction of the first wires (default: a fixed perpendicular)"},                           \
+  {                                                                                                \
+    "ring_segments", HDEM_PARAM_INT, O(ring_segments), NULL, "0", 0, 1e7, 0,                       \
+        "straight wires per ring (0: chords within a quarter of the wire diameter)"                \
+  }
+static const HdemParam flat_screen_table[] = {
+    SCREEN_COMMON,
+    {"center", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre of the screen"},
+    {"normal", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "normal of its plane"},
+    {"size", HDEM_PARAM_NODE, O(size), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "[a, b]: a rectangular screen's sides along u and normal x u"},
+    {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "a disc-shaped screen's radius (instead of size)"},
+    {"frame", HDEM_PARAM_BOOL, O(frame), NULL, "true", 0, 0, 0, "wires along the outline too"},
+    {NULL}};
+static const HdemParam cylinder_screen_table[] = {
+    SCREEN_COMMON,
+    {"base", HDEM_PARAM_VEC3, O(point), "m", NULL, 0, 0, 0, "centre of the base circle"},
+    {"axis", HDEM_PARAM_VEC3, O(normal), "1", NULL, 0, 0, 0, "axis direction, base to top"},
+    {"radius", HDEM_PARAM_DOUBLE, O(radius), "m", NULL, POS, "radius of the wire centre lines"},
+    {"height", HDEM_PARAM_DOUBLE, O(height), "m", NULL, POS, "length along the axis"},
+    {NULL}};
+static const HdemParam *const tables[] = {plane_table,    rectangle_table, disc_table,
+                                          cylinder_table, segment_table,   flat_screen_table};
+enum { TYPE_SCREEN = 5 };
+
+/* ---------------- motion: ---------------- */
+
+typedef struct {
+  const HdemNode *rotate, *translate;
+  double start; /* s */
+} MotionSpec;
+static const HdemParam motion_table[] = {
+    {"rotate", HDEM_PARAM_NODE, offsetof(MotionSpec, rotate), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "{axis, point, speed, ramp}: rotation about an axis"},
+    {"translate", HDEM_PARAM_NODE, offsetof(MotionSpec, translate), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "{velocity, x, y, z}: constant velocity plus lists of cosine terms per axis"},
+    {"start", HDEM_PARAM_DOUBLE, offsetof(MotionSpec, start), "s", "0 s", 0, HUGE_VAL, 0,
+     "simulated time at which the motion begins (at rest before)"},
+    {NULL}};
+
+typedef struct {
+  double axis[3], point[3]; /* 1, m */
+  double speed;             /* rad/s */
+  double ramp;              /* s */
+} RotateSpec;
+static const HdemParam rotate_table[] = {
+    {"axis", HDEM_PARAM_VEC3, offsetof(RotateSpec, axis), "1", NULL, 0, 0, 0,
+     "axis direction (right-handed rotation about it)"},
+    {"point", HDEM_PARAM_VEC3, offsetof(RotateSpec, point), "m", HDEM_OPTIONAL, 0, 0, 0,
+     "a point of the axis (default: the wall's pivot)"},
+    {"speed", HDEM_PARAM_DOUBLE, offsetof(RotateSpec, speed), "rad/s", NULL, 0, 0, 0,
+     "angular speed (1000 rpm, 104.7 rad/s)"},
+    {"ramp", HDEM_PARAM_DOUBLE, offsetof(RotateSpec, ramp), "s", "0 s", 0, HUGE_VAL, 0,
+     "spin-up time: the speed grows linearly from 0 over it"},
+    {NULL}};
+
+typedef struct {
+  double velocity[3]; /* m/s */
+  const HdemNode *axes[3];
+} TranslateSpec;
+static const HdemParam translate_table[] = {
+    {"velocity", HDEM_PARAM_VEC3, offsetof(TranslateSpec, velocity), "m/s", "[0, 0, 0]", 0, 0, 0,
+     "constant part of the velocity"},
+    {"x", HDEM_PARAM_NODE, offsetof(TranslateSpec, axes[0]), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "list of {amplitude | velocity_amplitude, angular_frequency | frequency, phase} along x"},
+    {"y", HDEM_PARAM_NODE, offsetof(TranslateSpec, axes[1]), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "the same along y"},
+    {"z", HDEM_PARAM_NODE, offsetof(TranslateSpec, axes[2]), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "the same along z"},
+    {NULL}};
+
+typedef struct {
+  double amplitude, velocity_amplitude; /* m, m/s */
+  double angular_frequency, frequency;  /* rad/s, 1/s */
+  double phase;                         /* rad */
+} TermSpec;
+#define TS(f) offsetof(TermSpec, f)
+static const HdemParam term_table[] = {
+    {"amplitude", HDEM_PARAM_DOUBLE, TS(amplitude), "m", HDEM_OPTIONAL, 0, 0, 0,
+     "displacement amplitude A: the velocity is A w cos(w t + phase)"},
+    {"velocity_amplitude", HDEM_PARAM_DOUBLE, TS(velocity_amplitude), "m/s", HDEM_OPTIONAL, 0, 0, 0,
+     "velocity amplitude V: the velocity is V cos(w t + phase)"},
+    {"angular_frequency", HDEM_PARAM_DOUBLE, TS(angular_frequency), "rad/s", HDEM_OPTIONAL, 0,
+     HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE, "w (1200 rpm, 125.7 rad/s)"},
+    {"frequency", HDEM_PARAM_DOUBLE, TS(frequency), "1/s", HDEM_OPTIONAL, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE, "f in Hz (w = 2 pi f), instead of angular_frequency"},
+    {"phase", HDEM_PARAM_DOUBLE, TS(phase), "rad", "0", 0, 0, 0, "phase at the start (35 deg)"},
+    {NULL}};
+
+/* The terms of one axis: a list of term maps. */
+static gboolean
+read_terms(const HdemNode *list, int axis, GArray *terms, GError **error)
+{
+  if (!list || list->kind == HDEM_NODE_NULL) return TRUE;
+  if (list->kind != HDEM_NODE_SEQ) {
+    hdem_node_set_error(error, list,
+                        "expected a list of terms [{amplitude, angular_frequency, phase}, ...]");
+    return FALSE;
+  }
+  for (guint k = 0; k < list->items->len; k++) {
+    const HdemNode *item = g_ptr_array_index(list->items, k);
+    TermSpec t;
+    if (!hdem_params_read(item, term_table, &t, NULL, error)) return FALSE;
+    if (isnan(t.amplitude) == isnan(t.velocity_amplitude)) {
+      hdem_node_set_error(error, item,
+                          "give either amplitude (of the displacement, m) or velocity_amplitude "
+                          "(m/s)");
+      return FALSE;
+    }
+    if (isnan(t.angular_frequency) == isnan(t.frequency)) {
+      hdem_node_set_error(error, item,
+                          "give either angular_frequency (rad/s, rpm) or frequency (Hz)");
+      return FALSE;
+    }
+    HdemMotionTerm m = {sizeof m};
+    m.direction[axis] = 1.0;
+    m.omega = isnan(t.frequency) ? t.angular_frequency : 2 * G_PI * t.frequency;
+    m.amplitude = isnan(t.amplitude) ? t.velocity_amplitude : t.amplitude * m.omega;
+    m.phase = t.phase;
+    g_array_append_val(terms, m);
+  }
+  return TRUE;
+}
+
+/* `motion:` of a wall entry as an HdemMotion (NULL with *error). */
+static HdemMotion *
+read_motion(const HdemNode *node, GError **error)
+{
+  MotionSpec ms;
+  if (!hdem_params_read(node, motion_table, &ms, NULL, error)) return NULL;
+  HdemWallMotion wm = {sizeof wm};
+  wm.start = ms.start;
+  for (int a = 0; a < 3; a++) wm.point[a] = NAN;
+  GArray *terms = g_array_new(FALSE, TRUE, sizeof(HdemMotionTerm));
+  gboolean ok = TRUE;
+  if (ms.rotate) {
+    RotateSpec r;
+    ok = hdem_params_read(ms.rotate, rotate_table, &r, NULL, error);
+    if (ok && r.axis[0] == 0 && r.axis[1] == 0 && r.axis[2] == 0) {
+      hdem_node_set_error(error, hdem_node_lookup(ms.rotate, "axis"), "the axis must not be zero");
+      ok = FALSE;
+    }
+    if (ok) {
+      memcpy(wm.axis, r.axis, sizeof wm.axis);
+      memcpy(wm.point, r.point, sizeof wm.point);
+      wm.angular_speed = r.speed;
+      wm.ramp = r.ramp;
+    }
+  }
+  if (ok && ms.translate) {
+    TranslateSpec t;
+    ok = hdem_params_read(ms.translate, translate_table, &t, NULL, error);
+    if (ok) memcpy(wm.velocity, t.velocity, sizeof wm.velocity);
+    for (int a = 0; ok && a < 3; a++) ok = read_terms(t.axes[a], a, terms, error);
+  }
+  if (ok && !ms.rotate && !ms.translate) {
+    hdem_node_set_error(error, node, "a motion needs rotate: or translate: (or both)");
+    ok = FALSE;
+  }
+  HdemMotion *m = NULL;
+  if (ok) {
+    wm.n_terms = terms->len;
+    wm.terms = (const HdemMotionTerm *)terms->data;
+    GError *e = NULL;
+    m = hdem_motion_new(&wm, &e);
+    if (!m) {
+      hdem_node_set_error(error, node, "%s", e->message);
+      g_error_free(e);
+    }
+  }
+  g_array_free(terms, TRUE);
+  return m;
+}
 
 static int
 resolve_material(void *data, const char *name)
@@ -146,6 +356,183 @@ read_size(const HdemNode *node, double out[2], GError **error)
   return TRUE;
 }
 
+/* The table of a wall entry: by type, and for a screen by shape. */
+static const HdemParam *
+entry_table(const HdemNode *item, WallSpec *s, const HdemParamContext *ctx, GError **error)
+{
+  static const HdemParam type_only[] = {
+      {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},
+      {NULL}};
+  static const HdemParam shape_only[] = {
+      {"shape", HDEM_PARAM_CHOICE, O(shape), NULL, NULL, 0, 0, 0, "screen shape", screen_shapes},
+      {NULL}};
+  const HdemNode *type_node = hdem_node_lookup(item, "type");
+  if (!type_node) {
+    hdem_node_set_error(error, item,
+                        "missing required key 'type' (one of: plane, rectangle, "
+                        "disc, cylinder, segment, screen)");
+    return NULL;
+  }
+  if (!hdem_param_parse(type_node, &type_only[0], &s->type, ctx, error)) return NULL;
+  if (s->type != TYPE_SCREEN) return tables[s->type];
+  const HdemNode *shape_node = hdem_node_lookup(item, "shape");
+  if (!shape_node) {
+    hdem_node_set_error(error, item, "a screen needs `shape: flat` or `shape: cylinder`");
+    return NULL;
+  }
+  if (!hdem_param_parse(shape_node, &shape_only[0], &s->shape, ctx, error)) return NULL;
+  return s->shape == 0 ? flat_screen_table : cylinder_screen_table;
+}
+
+/* The screen of a `type: screen` entry. */
+static gboolean
+screen_spec(const HdemNode *item, const WallSpec *s, HdemScreen *out, GError **error)
+{
+  HdemScreen sc = {sizeof sc};
+  sc.shape = s->shape == 0 ? HDEM_SCREEN_FLAT : HDEM_SCREEN_CYLINDER;
+  memcpy(sc.center, s->point, sizeof sc.center);
+  memcpy(sc.normal, s->normal, sizeof sc.normal);
+  memcpy(sc.u, s->u, sizeof sc.u);
+  sc.opening = s->opening;
+  sc.wire_diameter = s->wire_diameter;
+  sc.ring_segments = s->ring_segments;
+  if (sc.shape == HDEM_SCREEN_CYLINDER) {
+    sc.radius = s->radius;
+    sc.height = s->height;
+  } else {
+    if ((s->size != NULL) == !isnan(s->radius)) {
+      hdem_node_set_error(error, item,
+                          "a flat screen needs either size: [a, b] (a rectangle) or radius: (a "
+                          "disc)");
+      return FALSE;
+    }
+    if (s->size && !read_size(s->size, sc.size, error)) return FALSE;
+    sc.radius = isnan(s->radius) ? 0.0 : s->radius;
+    sc.frame = s->frame;
+  }
+  *out = sc;
+  return TRUE;
+}
+
+/* The single primitive of a non-screen entry. */
+static gboolean
+primitive_spec(const HdemNode *item, const WallSpec *s, HdemPrimitive *out, GError **error)
+{
+  HdemPrimitive p = {sizeof p};
+  double size[2];
+  switch (s->type) {
+    case 0:
+      p.type = HDEM_PRIM_PLANE;
+      memcpy(p.p, s->point, sizeof p.p);
+      memcpy(p.n, s->normal, sizeof p.n);
+      break;
+    case 1:
+      if (!read_size(s->size, size, error)) return FALSE;
+      p.type = HDEM_PRIM_RECTANGLE;
+      memcpy(p.p, s->point, sizeof p.p);
+      memcpy(p.n, s->normal, sizeof p.n);
+      memcpy(p.u, s->u, sizeof p.u);
+      p.a = size[0];
+      p.b = size[1];
+      break;
+    case 2:
+      p.type = HDEM_PRIM_DISC;
+      memcpy(p.p, s->point, sizeof p.p);
+      memcpy(p.n, s->normal, sizeof p.n);
+      p.a = s->radius;
+      p.b = s->inner_radius;
+      if (p.b >= p.a) {
+        hdem_node_set_error(error, hdem_node_lookup(item, "inner_radius"),
+                            "inner_radius must be smaller than radius");
+        return FALSE;
+      }
+      break;
+    case 3:
+      p.type = HDEM_PRIM_CYLINDER;
+      memcpy(p.p, s->point, sizeof p.p);
+      memcpy(p.n, s->normal, sizeof p.n);
+      p.a = s->radius;
+      p.b = s->height;
+      p.side = s->side == 0 ? -1 : 1;
+      break;
+    case 4:
+      p.type = HDEM_PRIM_SEGMENT;
+      memcpy(p.p, s->a, sizeof p.p);
+      memcpy(p.u, s->b, sizeof p.u);
+      p.a = s->radius;
+      break;
+  }
+  *out = p;
+  return TRUE;
+}
+
+/* One entry: a new body (with its motion) or more of the last one. */
+static gboolean
+wall_entry(HdemSim *sim, const HdemNode *item, guint k, const char **last_name, GError **error)
+{
+  HdemParamContext ctx = hdem_sim_param_context(sim);
+  WallSpec s = {0};
+  const HdemParam *table = entry_table(item, &s, &ctx, error);
+  if (!table || !hdem_params_read(item, table, &s, &ctx, error)) return FALSE;
+  gboolean ok = TRUE;
+  HdemPrimitive p = {sizeof p};
+  HdemScreen sc = {sizeof sc};
+  if (s.type == TYPE_SCREEN)
+    ok = screen_spec(item, &s, &sc, error);
+  else
+    ok = primitive_spec(item, &s, &p, error);
+  char *auto_name = s.name ? NULL : g_strdup_printf("wall%u", k);
+  const char *name = s.name ? s.name : auto_name;
+  gint32 body = ok ? hdem_walls_find(&sim->walls, name) : -1;
+  gboolean constant = FALSE;
+  for (int a = 0; a < 3; a++) constant |= s.velocity[a] != 0.0 || s.angular_velocity[a] != 0.0;
+  gboolean motion_keys = constant || !isnan(s.pivot[0]) || s.motion;
+  if (ok && constant && s.motion) {
+    hdem_node_set_error(error, s.motion,
+                        "give either motion: or the constant velocity and angular_velocity");
+    ok = FALSE;
+  }
+  if (ok && body >= 0) {
+    if (g_strcmp0(*last_name, name) != 0) {
+      hdem_node_set_error(error, item, "entries of wall '%s' must be consecutive", name);
+      ok = FALSE;
+    } else if (motion_keys) {
+      hdem_node_set_error(error, item,
+                          "wall '%s': give velocity, angular_velocity, pivot and motion on its "
+                          "first entry only",
+                          name);
+      ok = FALSE;
+    }
+  } else if (ok) {
+    HdemMotion *m = s.motion ? read_motion(s.motion, error) : NULL;
+    ok = !s.motion || m;
+    if (ok) {
+      double pivot[3];
+      memcpy(pivot, isnan(s.pivot[0]) ? (s.type == TYPE_SCREEN ? sc.center : p.p) : s.pivot,
+             sizeof pivot);
+      body = hdem_walls_create(&sim->walls, name, s.material, pivot);
+      HdemWall *w = hdem_walls_body(&sim->walls, body);
+      memcpy(w->v, s.velocity, sizeof w->v);
+      memcpy(w->w, s.angular_velocity, sizeof w->w);
+      if (m) hdem_walls_set_motion(&sim->walls, body, m, sim->time);
+      hdem_sim_use_material(sim, s.material, TRUE);
+    }
+  }
+  if (ok) {
+    *last_name = hdem_walls_body(&sim->walls, body)->name;
+    GError *e = NULL;
+    ok = s.type == TYPE_SCREEN ? hdem_walls_add_screen(&sim->walls, body, &sc, &e)
+                               : hdem_walls_add_primitive(&sim->walls, body, &p, &e);
+    if (!ok) {
+      hdem_node_set_error(error, item, "%s", e->message);
+      g_error_free(e);
+    }
+  }
+  g_free(auto_name);
+  hdem_params_clear(table, &s);
+  return ok;
+}
+
 gboolean
 hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
 {
@@ -154,10 +541,6 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
     hdem_node_set_error(error, seq, "expected a list of walls");
     return FALSE;
   }
-  HdemParamContext ctx = hdem_sim_param_context(sim);
-  static const HdemParam type_only[] = {
-      {"type", HDEM_PARAM_CHOICE, O(type), NULL, NULL, 0, 0, 0, "primitive type", wall_types},
-      {NULL}};
   const char *last_name = NULL;
   for (guint k = 0; k < seq->items->len; k++) {
     const HdemNode *item = g_ptr_array_index(seq->items, k);
@@ -165,102 +548,7 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
       hdem_node_set_error(error, item, "expected a wall: {type: ..., material: ..., ...}");
       return FALSE;
     }
-    WallSpec s = {0};
-    const HdemNode *type_node = hdem_node_lookup(item, "type");
-    if (!type_node) {
-      hdem_node_set_error(error, item,
-                          "missing required key 'type' (one of: plane, rectangle, "
-                          "disc, cylinder, segment)");
-      return FALSE;
-    }
-    if (!hdem_param_parse(type_node, &type_only[0], &s.type, &ctx, error)) return FALSE;
-    if (!hdem_params_read(item, tables[s.type], &s, &ctx, error)) return FALSE;
-
-    HdemPrimitive p = {sizeof p};
-    double size[2];
-    switch (s.type) {
-      case 0:
-        p.type = HDEM_PRIM_PLANE;
-        memcpy(p.p, s.point, sizeof p.p);
-        memcpy(p.n, s.normal, sizeof p.n);
-        break;
-      case 1:
-        if (!read_size(s.size, size, error)) goto fail;
-        p.type = HDEM_PRIM_RECTANGLE;
-        memcpy(p.p, s.point, sizeof p.p);
-        memcpy(p.n, s.normal, sizeof p.n);
-        memcpy(p.u, s.u, sizeof p.u);
-        p.a = size[0];
-        p.b = size[1];
-        break;
-      case 2:
-        p.type = HDEM_PRIM_DISC;
-        memcpy(p.p, s.point, sizeof p.p);
-        memcpy(p.n, s.normal, sizeof p.n);
-        p.a = s.radius;
-        p.b = s.inner_radius;
-        if (p.b >= p.a) {
-          hdem_node_set_error(error, hdem_node_lookup(item, "inner_radius"),
-                              "inner_radius must be smaller than radius");
-          goto fail;
-        }
-        break;
-      case 3:
-        p.type = HDEM_PRIM_CYLINDER;
-        memcpy(p.p, s.point, sizeof p.p);
-        memcpy(p.n, s.normal, sizeof p.n);
-        p.a = s.radius;
-        p.b = s.height;
-        p.side = s.side == 0 ? -1 : 1;
-        break;
-      case 4:
-        p.type = HDEM_PRIM_SEGMENT;
-        memcpy(p.p, s.a, sizeof p.p);
-        memcpy(p.u, s.b, sizeof p.u);
-        p.a = s.radius;
-        break;
-    }
-    char *auto_name = s.name ? NULL : g_strdup_printf("wall%u", k);
-    const char *name = s.name ? s.name : auto_name;
-    gint32 body = hdem_walls_find(&sim->walls, name);
-    gboolean motion = !isnan(s.pivot[0]);
-    for (int a = 0; a < 3; a++) motion |= s.velocity[a] != 0.0 || s.angular_velocity[a] != 0.0;
-    if (body >= 0) {
-      if (g_strcmp0(last_name, name) != 0) {
-        hdem_node_set_error(error, item, "entries of wall '%s' must be consecutive", name);
-        g_free(auto_name);
-        goto fail;
-      }
-      if (motion) {
-        hdem_node_set_error(error, item,
-                            "wall '%s': give velocity, angular_velocity and pivot "
-                            "on its first entry only",
-                            name);
-        g_free(auto_name);
-        goto fail;
-      }
-    } else {
-      double pivot[3];
-      memcpy(pivot, isnan(s.pivot[0]) ? p.p : s.pivot, sizeof pivot);
-      body = hdem_walls_create(&sim->walls, name, s.material, pivot);
-      HdemWall *w = hdem_walls_body(&sim->walls, body);
-      memcpy(w->v, s.velocity, sizeof w->v);
-      memcpy(w->w, s.angular_velocity, sizeof w->w);
-      hdem_sim_use_material(sim, s.material, TRUE);
-    }
-    last_name = hdem_walls_body(&sim->walls, body)->name;
-    g_free(auto_name);
-    GError *e = NULL;
-    if (!hdem_walls_add_primitive(&sim->walls, body, &p, &e)) {
-      hdem_node_set_error(error, item, "%s", e->message);
-      g_error_free(e);
-      goto fail;
-    }
-    hdem_params_clear(tables[s.type], &s);
-    continue;
-  fail:
-    hdem_params_clear(tables[s.type], &s);
-    return FALSE;
+    if (!wall_entry(sim, item, k, &last_name, error)) return FALSE;
   }
   return TRUE;
 }

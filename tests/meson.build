@@ -32,6 +32,8 @@ engine_tests = {
   'threads' : 'test-threads.c',
   'lab' : 'test-lab.c',
   'shear' : 'test-shear.c',
+  'outflow' : 'test-outflow.c',
+  'walls' : 'test-walls.c',
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),

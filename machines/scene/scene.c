@@ -38,7 +38,8 @@ typedef struct {
   double position[3], velocity[3], angular_velocity[3]; /* m, m/s, rad/s */
   double radius;                                        /* m */
   int32_t material;
-  int fixed; /* velocities prescribed */
+  int fixed;                  /* velocities prescribed */
+  const char *particle_class; /* label, NULL = none */
 } BallSpec;
 
 #define B(f) offsetof(BallSpec, f)
@@ -52,6 +53,8 @@ static const HdemParam ball_table[] = {
      "initial angular velocity"},
     {"fixed", HDEM_PARAM_BOOL, B(fixed), NULL, "false", 0, 0, 0,
      "keep the given velocities whatever the forces"},
+    {"particle_class", HDEM_PARAM_STRING, B(particle_class), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "particle class label, recorded when they leave through an outlet"},
     {NULL}};
 
 typedef struct {
@@ -64,6 +67,7 @@ typedef struct {
   double velocity[3];   /* m/s */
   double expand_time;   /* s: porosity fills grow to full size over this time */
   int64_t max_attempts; /* per ball */
+  const char *particle_class; /* label, NULL = none */
 } FillSpec;
 
 #define F(f) offsetof(FillSpec, f)
@@ -84,6 +88,8 @@ static const HdemParam fill_table[] = {
      "porosity fills: time over which the radii grow to full size"},
     {"max_attempts", HDEM_PARAM_INT, F(max_attempts), NULL, "2000", 1, 1e9, 0,
      "placement attempts per ball before giving up"},
+    {"particle_class", HDEM_PARAM_STRING, F(particle_class), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "particle class label, recorded when they leave through an outlet"},
     {NULL}};
 
 typedef struct {
@@ -128,6 +134,7 @@ typedef struct {
   double velocity[3]; /* m/s */
   double release;     /* s: clumps become bonded clusters then, NAN = never */
   int64_t max_attempts;
+  const char *particle_class; /* label, NULL = none */
 } ParticleSpec;
 
 static const char *const template_types[] = {"fibre", "core_block", "stem", "spheres", NULL};
@@ -175,6 +182,8 @@ static const HdemParam particle_table[] = {
      "clumps: time at which they become bonded clusters (PFC's clump release)"},
     {"max_attempts", HDEM_PARAM_INT, Q(max_attempts), NULL, "5000", 1, 1e9, 0,
      "placement attempts per copy"},
+    {"particle_class", HDEM_PARAM_STRING, Q(particle_class), NULL, HDEM_OPTIONAL, 0, 0, 0,
+     "particle class label, recorded when they leave through an outlet"},
     {NULL}};
 
 typedef struct {
@@ -247,6 +256,7 @@ scene_balls(HdemSim *sim, const HdemNode *list)
     b.material = s.material;
     b.cluster = -1;
     b.flags = s.fixed ? HDEM_BALL_FIX_VELOCITY | HDEM_BALL_FIX_SPIN : 0;
+    b.particle_class = s.particle_class;
     if (host->ball_add(sim, &b) < 0) return host->error_at(sim, host->node_item(list, k));
   }
   return HDEM_OK;
@@ -278,6 +288,7 @@ scene_fills(HdemSim *sim, const HdemNode *list)
     g.cluster = -1;
     memcpy(g.velocity, s.velocity, sizeof g.velocity);
     g.max_attempts = s.max_attempts;
+    g.particle_class = s.particle_class;
     g.expand_time = s.expand_time;
     if (host->generate(sim, &g) != HDEM_OK) return host->error_at(sim, item);
   }
@@ -413,6 +424,7 @@ scene_particles(Scene *self, HdemSim *sim, const HdemNode *list)
     }
     memcpy(p.velocity, s.velocity, sizeof p.velocity);
     p.max_attempts = s.max_attempts;
+    p.particle_class = s.particle_class;
     if (isnan(p.bond_gap)) {
       /* 5 % of the smallest member diameter: templates touch exactly, except
        * around a stem's outer ring, where the balls that fit leave a few % */

@@ -99,14 +99,14 @@ enum { HDEM_OK = 0, HDEM_ERROR = 1 };
 /* ---------------------------------------------------------------------- */
 
 typedef enum HdemParamType {
-  HDEM_PARAM_DOUBLE = 1,       /* double: a quantity in the SI unit `unit` */
-  HDEM_PARAM_INT,              /* int64_t */
-  HDEM_PARAM_BOOL,             /* int: 0 or 1 */
-  HDEM_PARAM_STRING,           /* const char *, owned by the host for the run */
-  HDEM_PARAM_CHOICE,           /* int: index into `choices` */
-  HDEM_PARAM_VEC3,             /* double[3]: three quantities in `unit` */
-  HDEM_PARAM_MATERIAL,         /* int32_t: index of a material named in `materials:` */
-  HDEM_PARAM_NODE,             /* const HdemNode *: a raw subtree the plugin reads itself */
+  HDEM_PARAM_DOUBLE = 1,        /* double: a quantity in the SI unit `unit` */
+  HDEM_PARAM_INT,               /* int64_t */
+  HDEM_PARAM_BOOL,              /* int: 0 or 1 */
+  HDEM_PARAM_STRING,            /* const char *, owned by the host for the run */
+  HDEM_PARAM_CHOICE,            /* int: index into `choices` */
+  HDEM_PARAM_VEC3,              /* double[3]: three quantities in `unit` */
+  HDEM_PARAM_MATERIAL,          /* int32_t: index of a material named in `materials:` */
+  HDEM_PARAM_NODE,              /* const HdemNode *: a raw subtree the plugin reads itself */
   HDEM_PARAM_QUANTITY_OR_STEPS, /* double: a time ("0.05 s", > 0) or a step count (bare
                                    integer, stored negated: -100 = every 100 steps) */
   HDEM_PARAM_PATH               /* const char *: a file path; a relative one is resolved
@@ -257,7 +257,9 @@ typedef struct HdemMachineClass {
   int (*pre_step)(void *self, HdemSim *sim);    /* before positions advance: prescribe motion */
   int (*pre_force)(void *self, HdemSim *sim);   /* positions at t+dt known, forces not yet */
   int (*post_force)(void *self, HdemSim *sim);  /* forces known, velocities not yet updated */
-  int (*end_of_step)(void *self, HdemSim *sim); /* the step is complete: measure, change stage */
+  int (*end_of_step)(void *self, HdemSim *sim); /* the step is complete: measure, change stage
+                                                   (then pieces beyond an outlet leave and the
+                                                   balls removed in the step are swept) */
   int (*finished)(void *self, HdemSim *sim);    /* nonzero: the protocol is complete, stop */
   int (*summarize)(void *self, HdemSim *sim);   /* post_run: host->result() scalar results */
   /* Across the members of a sweep (optional): read members with
@@ -287,6 +289,10 @@ typedef struct HdemBallInit {
   int32_t material;           /* material index */
   int64_t cluster;            /* cluster id, -1 = free ball */
   uint32_t flags;             /* HDEM_BALL_* */
+  /* ABI 1.1 */
+  const char *particle_class; /* class label ("fibre_A": letters, digits, '_', '-'), recorded
+                                 when the ball leaves through an outlet; NULL = none
+                                 (host->particle_class_find) */
 } HdemBallInit;
 
 /* The balls of this process, as arrays of length n. Pointers stay valid
@@ -308,6 +314,8 @@ typedef struct HdemBallView {
   const int32_t *material;
   const int64_t *cluster; /* cluster id, -1 = free */
   uint32_t *flags;        /* HDEM_BALL_* */
+  /* ABI 1.1 */
+  const int32_t *particle_class; /* class index (host->particle_class_name), -1 = none */
 } HdemBallView;
 
 typedef enum HdemPrimitiveType {
@@ -348,6 +356,92 @@ typedef struct HdemWallState {
   int64_t contacts;           /* balls touching the wall in the last evaluation */
 } HdemWallState;
 
+/* ---- ABI 1.1: prescribed wall motion ---------------------------------- */
+
+/* One oscillating term of a prescribed translational velocity,
+ *   v(tau) = direction * amplitude * cos(omega tau + phase),
+ * whose displacement from tau = 0 is
+ *   direction * amplitude / omega * (sin(omega tau + phase) - sin(phase)).
+ * `amplitude` is of the VELOCITY (m/s): a term known by its displacement
+ * amplitude A (m) has amplitude = A omega. The host reads an array of terms
+ * with the stride terms[0].struct_size. */
+typedef struct HdemMotionTerm {
+  size_t struct_size;  /* sizeof(HdemMotionTerm) */
+  double direction[3]; /* direction of the oscillation (normalised by the host): [1, 0, 0] = x */
+  double amplitude;    /* velocity amplitude (m/s) */
+  double omega;        /* angular frequency (rad/s), > 0 */
+  double phase;        /* phase at tau = 0 (rad) */
+} HdemMotionTerm;
+
+/* A prescribed rigid motion of a wall body, from simulated time `start` on
+ * (tau = t - start; before it the body is at rest):
+ *   - translation: every point of the body moves with
+ *       velocity + sum over terms of the term's velocity (tau);
+ *   - rotation about the axis of direction `axis` through `point` (the axis
+ *     point moves with the translation) at the angular speed
+ *       angular_speed * min(1, tau / ramp)   (right-handed about `axis`).
+ * The pose is the closed-form integral of that velocity, continued from the
+ * pose the body has when the motion is set: it follows the commanded
+ * displacement to rounding, over any number of periods. */
+typedef struct HdemWallMotion {
+  size_t struct_size;
+  double start;                /* s: simulated time at which the motion begins */
+  double velocity[3];          /* constant part of the translational velocity (m/s) */
+  size_t n_terms;              /* oscillating terms (at most 64) */
+  const HdemMotionTerm *terms; /* copied by the host */
+  double axis[3];              /* rotation axis direction; [0, 0, 0] = no rotation */
+  double point[3];             /* a point of the axis now (m); NAN = the body's pivot */
+  double angular_speed;        /* full angular speed (rad/s) */
+  double ramp;                 /* s: linear spin-up from 0 over [start, start + ramp]; 0 = none */
+} HdemWallMotion;
+
+/* ---- ABI 1.1: screens -------------------------------------------------- */
+
+typedef enum HdemScreenShape {
+  HDEM_SCREEN_FLAT = 1, /* two crossing sets of straight wires in a plane */
+  HDEM_SCREEN_CYLINDER  /* rings around an axis plus straight wires along it */
+} HdemScreenShape;
+
+/* A screen: many wires (HDEM_PRIM_SEGMENT of radius wire_diameter / 2)
+ * added to one wall body. Neighbouring parallel wires have their centre
+ * lines `pitch = opening + wire_diameter` apart, so the clear gap between
+ * them is the opening.
+ *   FLAT      in the plane through `center` with normal `normal`: wires
+ *             along u at offsets (k - (N-1)/2) pitch across, and wires across
+ *             (along normal x u) at the same offsets along u, clipped to the
+ *             outline: a rectangle size[0] x size[1] (along u, normal x u),
+ *             or a disc of `radius` when radius > 0. frame = 1 also lays
+ *             wires on the outline (its 4 sides, or a ring of ring_segments).
+ *   CYLINDER  around the axis from `center` (base centre) along `normal`,
+ *             wire centre lines on the cylinder of `radius`, `height` long:
+ *             rings at both ends and between them at most a pitch apart
+ *             (ceil(height / pitch) + 1 rings, evenly spaced), each a polygon
+ *             of ring_segments straight wires with its corners on the
+ *             cylinder; ceil(2 pi radius / pitch) straight wires along the
+ *             axis, evenly spaced around it starting at u. The openings are
+ *             thus at most `opening`; the ones made are returned.
+ * Crossing wires lie in one surface: a ball at a crossing touches both. */
+typedef struct HdemScreen {
+  size_t struct_size;
+  HdemScreenShape shape;
+  double center[3];       /* FLAT: centre; CYLINDER: centre of the base circle (m) */
+  double normal[3];       /* FLAT: normal; CYLINDER: axis, base to top */
+  double u[3];            /* FLAT: direction of the first wire set; CYLINDER: direction from the
+                             axis to the first axial wire; [0, 0, 0] = a fixed perpendicular */
+  double size[2];         /* FLAT rectangle: side lengths along u and normal x u (m) */
+  double radius;          /* FLAT: disc outline radius, 0 = rectangle; CYLINDER: radius (m) */
+  double height;          /* CYLINDER: length along the axis (m) */
+  double opening;         /* clear gap between neighbouring parallel wires (m), > 0 */
+  double wire_diameter;   /* m, > 0 */
+  int64_t ring_segments;  /* wires per ring (CYLINDER rings, FLAT disc frame); 0 = the least
+                             multiple of the axial wire count (CYLINDER) or 8 (disc frame) whose
+                             chords stay within wire_diameter / 4 of the circle */
+  int frame;              /* FLAT: 1 = wires along the outline too */
+  int64_t n_wires;        /* OUT: wires added */
+  double made_opening[2]; /* OUT: largest clear gaps made (m): FLAT both = opening;
+                             CYLINDER [0] between rings, [1] between axial wires (arc) */
+} HdemScreen;
+
 /* Random placement of balls in a region (scene generator, machines). */
 typedef enum HdemRegionType { HDEM_REGION_BOX = 1, HDEM_REGION_CYLINDER } HdemRegionType;
 
@@ -359,6 +453,54 @@ typedef struct HdemRegion {
   double axis[3];        /* cylinder axis (unit) */
   double radius, height; /* cylinder (m) */
 } HdemRegion;
+
+/* ---- ABI 1.1: outlets -------------------------------------------------- */
+
+typedef enum HdemOutletType {
+  HDEM_OUTLET_PLANE = 1, /* leave when beyond the plane: (x - point) . normal > 0 */
+  HDEM_OUTLET_REGION     /* leave when outside `region` (a box or a finite cylinder) */
+} HdemOutletType;
+
+/* A boundary of the domain. At the end of every step (after end_of_step)
+ * each piece whose centre of mass has crossed an outlet is removed and
+ * recorded: a free ball, a clump as a whole, and a bonded cluster as a
+ * whole (the balls connected by intact bonds, with any clumps among them:
+ * a broken cluster leaves piece by piece). A piece beyond several outlets
+ * counts for the first one declared: the experiment's `outlets:` first,
+ * then the machine's outlet_add calls in order. */
+typedef struct HdemOutlet {
+  size_t struct_size;
+  const char *name; /* outflow.<name>.*: letters, digits, '_', '-'; NULL = "outlet<k>" */
+  HdemOutletType type;
+  double point[3];   /* PLANE: a point of the plane (m) */
+  double normal[3];  /* PLANE: pointing out of the domain */
+  HdemRegion region; /* REGION: the inside of the domain */
+} HdemOutlet;
+
+typedef enum HdemPieceKind {
+  HDEM_PIECE_BALL = 0, /* a free ball */
+  HDEM_PIECE_CLUMP,    /* a rigid clump */
+  HDEM_PIECE_CLUSTER   /* balls connected by intact bonds */
+} HdemPieceKind;
+
+/* One piece that left the domain. */
+typedef struct HdemOutflowRecord {
+  size_t struct_size;
+  double time;            /* s: end of the step in which it left */
+  double mass;            /* kg (a clump: its rigid-body mass) */
+  int64_t balls;          /* number of balls */
+  double length;          /* longest dimension (m): max over ball pairs of |xi - xj| + ri + rj
+                             (a ball: its diameter); pieces of more than 200 balls: by
+                             farthest-ball sweeps, never above that, equal for elongated ones */
+  double position[3];     /* centre of mass when it left (m) */
+  double velocity[3];     /* velocity of the centre of mass (m/s) */
+  int32_t outlet;         /* index of the outlet, in the order declared */
+  int32_t material;       /* material of its balls, -1 when they differ */
+  int32_t particle_class; /* class of its balls (host->particle_class_name), -1 none or mixed */
+  HdemPieceKind kind;     /* one free ball, one clump, or anything bonded */
+  int64_t id;             /* smallest ball id of the piece */
+  int64_t cluster;        /* cluster id of its balls, -1 for free balls or when they differ */
+} HdemOutflowRecord;
 
 typedef struct HdemGenerate {
   size_t struct_size;
@@ -375,6 +517,8 @@ typedef struct HdemGenerate {
   int64_t placed;       /* OUT: balls placed */
   double expand_time;   /* porosity mode: the host grows the radii back to full size
                            linearly over this time (s) from now; 0 = at once */
+  /* ABI 1.1 */
+  const char *particle_class; /* class label of the balls, NULL = none */
 } HdemGenerate;
 
 /* Particle templates (thesis shapes), placed as free balls, rigid clumps or
@@ -423,6 +567,8 @@ typedef struct HdemPlace {
   int64_t placed;         /* OUT: copies placed */
   double placed_mass;     /* OUT: kg */
   int64_t balls_per_copy; /* OUT */
+  /* ABI 1.1 */
+  const char *particle_class; /* class label of every ball made, NULL = none */
 } HdemPlace;
 
 typedef enum HdemEnergy {
@@ -573,6 +719,34 @@ struct HdemHost {
   int (*sweep_param)(const HdemSweep *sweep, size_t member, const char *path, double *value);
   int (*sweep_result)(const HdemSweep *sweep, size_t member, const char *name, double *value);
   void (*analysis)(const HdemSweep *sweep, const char *name, const char *unit, double value);
+
+  /* ---- ABI 1.1 (test host->struct_size > offsetof(HdemHost, fn) first) ---- */
+
+  /* prescribed motion of a wall body (HdemWallMotion), continuing from its
+   * present pose; NULL stops the body. wall_set_velocity cancels a motion. */
+  int (*wall_set_motion)(HdemSim *sim, int32_t wall, const HdemWallMotion *motion);
+  /* adds the wires of a screen to wall `wall` (the newest body, like
+   * wall_add_primitive); fills the OUT fields */
+  int (*wall_add_screen)(HdemSim *sim, int32_t wall, HdemScreen *screen);
+  /* outlets: declare them in create (the outflow.* histories are set up
+   * after it); returns the outlet's index, -1 on error */
+  int32_t (*outlet_add)(HdemSim *sim, const HdemOutlet *outlet);
+  /* outlets from an `outlets:` sequence (docs/user-guide.md); returns HDEM_OK */
+  int (*outlets_from_node)(HdemSim *sim, const HdemNode *seq);
+  int64_t (*outflow_count)(HdemSim *sim); /* pieces that have left so far */
+  /* record k (0 <= k < outflow_count) in leaving order; set out->struct_size */
+  int (*outflow_record)(HdemSim *sim, int64_t k, HdemOutflowRecord *out);
+  /* kg that left through `outlet` of `particle_class` (-1 = any, for either); a
+   * clump's rigid-body mass is shared among its members' classes in proportion
+   * to their ball masses */
+  double (*outflow_mass)(HdemSim *sim, int32_t outlet, int32_t particle_class);
+  /* kg in the domain: balls (not those marked for removal), with clumps at their
+   * rigid-body mass; domain_mass + outflow_mass(-1, -1) is constant */
+  double (*domain_mass)(HdemSim *sim);
+  /* particle classes: the labels given as particle_class when balls were made */
+  int32_t (*particle_class_find)(HdemSim *sim, const char *name); /* -1 if unknown */
+  int32_t (*particle_class_count)(HdemSim *sim);
+  const char *(*particle_class_name)(HdemSim *sim, int32_t particle_class);
 };
 
 #ifdef __cplusplus

@@ -1,0 +1,309 @@
+/* test-walls.c — prescribed wall motion, screens and the wall index. */
+#include <string.h>
+
+#include "screen.h"
+#include "testutil.h"
+
+#define RHO 1480.0
+
+static double
+ball_mass(double r)
+{
+  return RHO * 4.0 / 3.0 * G_PI * r * r * r;
+}
+
+/* A deck vibrating along x (two cosine terms) and z follows the commanded
+ * displacement D(t) = sum A (sin(w t + p) - sin p) and velocity
+ * V(t) = sum A w cos(w t + p) over 10 periods, to rounding. */
+static void
+test_vibration(void)
+{
+  HdemSim *sim = test_sim(
+      "hempdem: 1\n"
+      "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}, w: {}}\n"
+      "contacts: [{between: [a, w], model: linear}]\n"
+      "solver: {timestep: 1e-5 s, duration: 1 s}\n"
+      "machine: {plugin: scene, params: {\n"
+      "  walls: [{type: rectangle, name: deck, center: [0, 0, 0], normal: [0, 0, 1],\n"
+      "           u: [1, 0, 0], size: [0.1, 0.1], material: w, motion: {translate: {\n"
+      "    x: [{amplitude: 2 mm, frequency: 20 Hz, phase: 35 deg},\n"
+      "        {amplitude: 0.5 mm, angular_frequency: 7200 rpm, phase: 0}],\n"
+      "    z: [{velocity_amplitude: 0.1 m/s, frequency: 20 Hz, phase: 90 deg}]}}}],\n"
+      "  balls: [{position: [0, 0, 0.05], radius: 1 mm, material: a}]}}\n");
+  const double A[3] = {2e-3, 0.5e-3, 0.1 / (2 * G_PI * 20)};
+  const double w[3] = {2 * G_PI * 20, 7200 * 2 * G_PI / 60, 2 * G_PI * 20};
+  const double p[3] = {35 * G_PI / 180, 0, G_PI / 2};
+  gint32 deck = hdem_walls_find(&sim->walls, "deck");
+  g_assert_cmpint(deck, >=, 0);
+  double worst_d = 0, worst_v = 0, worst_prim = 0;
+  for (int s = 0; s < 50; s++) {
+    test_step(sim, 1000);
+    double t = sim->time, D[3] = {0}, V[3] = {0};
+    for (int k = 0; k < 2; k++) {
+      D[0] += A[k] * (sin(w[k] * t + p[k]) - sin(p[k]));
+      V[0] += A[k] * w[k] * cos(w[k] * t + p[k]);
+    }
+    D[2] = A[2] * (sin(w[2] * t + p[2]) - sin(p[2]));
+    V[2] = A[2] * w[2] * cos(w[2] * t + p[2]);
+    const HdemWall *b = hdem_walls_body(&sim->walls, deck);
+    const HdemPrimitive *prim = &g_array_index(sim->walls.prims, HdemPrimitive, b->first_prim);
+    for (int k = 0; k < 3; k++) {
+      worst_d = MAX(worst_d, fabs(b->d[k] - D[k]));
+      worst_v = MAX(worst_v, fabs(b->v[k] - V[k]));
+      worst_prim = MAX(worst_prim, fabs(prim->p[k] - D[k]));
+    }
+  }
+  g_test_message("0.5 s of vibration: displacement error %.2e m, velocity error %.2e m/s, "
+                 "rectangle centre error %.2e m",
+                 worst_d, worst_v, worst_prim);
+  g_assert_cmpfloat(worst_d, <, 1e-12);
+  g_assert_cmpfloat(worst_v, <, 1e-9);
+  g_assert_cmpfloat(worst_prim, <, 1e-12);
+  hdem_sim_free(sim);
+}
+
+/* A rod spun up about z with a linear ramp is at the angle
+ * Omega (t - ramp / 2) once the ramp is over, and spins at Omega t / ramp
+ * during it. */
+static void
+test_rotation_ramp(void)
+{
+  HdemSim *sim = test_sim(
+      "hempdem: 1\n"
+      "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}, w: {}}\n"
+      "contacts: [{between: [a, w], model: linear}]\n"
+      "solver: {timestep: 1e-5 s, duration: 1 s}\n"
+      "machine: {plugin: scene, params: {\n"
+      "  walls: [{type: segment, name: rod, a: [0.01, 0, 0], b: [0.05, 0, 0], radius: 1 mm,\n"
+      "           material: w, motion: {rotate: {axis: [0, 0, 1], point: [0, 0, 0],\n"
+      "                                          speed: 1000 rpm, ramp: 10 ms}}}],\n"
+      "  balls: [{position: [0, 0, 0.05], radius: 1 mm, material: a}]}}\n");
+  const double Omega = 1000 * 2 * G_PI / 60, ramp = 0.01;
+  gint32 rod = hdem_walls_find(&sim->walls, "rod");
+  test_step(sim, 500);
+  const HdemWall *b = hdem_walls_body(&sim->walls, rod);
+  g_assert_cmpfloat(fabs(b->w[2] - Omega * sim->time / ramp), <, 1e-9 * Omega);
+  test_step(sim, 2500);
+  double t = sim->time, theta = Omega * (t - ramp / 2);
+  const HdemPrimitive *prim = &g_array_index(sim->walls.prims, HdemPrimitive, b->first_prim);
+  double err = hypot(prim->p[0] - 0.01 * cos(theta), prim->p[1] - 0.01 * sin(theta));
+  err = MAX(err, hypot(prim->u[0] - 0.05 * cos(theta), prim->u[1] - 0.05 * sin(theta)));
+  g_test_message("after %.0f ms: angle %.4f rad, end error %.2e m, spin %.6g rad/s", 1e3 * t, theta,
+                 err, b->w[2]);
+  g_assert_cmpfloat(err, <, 1e-12);
+  g_assert_cmpfloat(fabs(b->w[2] - Omega), <, 1e-12 * Omega);
+  hdem_sim_free(sim);
+}
+
+/* A plate spinning about z strikes a resting ball (elastic, frictionless).
+ * The plate is far heavier and barely turns during the contact, so the
+ * ball leaves with twice the plate's speed at the contact point, and the
+ * rotor's work (the time integral of torque times spin) equals the ball's
+ * kinetic energy. */
+static void
+test_rotor_impact(void)
+{
+  const double Omega = 100.0, R = 1e-3, xb = 0.05;
+  char *yaml = g_strdup_printf(
+      "hempdem: 1\n"
+      "materials: {a: {density: %g kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0}, w: {}}\n"
+      "contacts: [{between: [a, w], model: linear}]\n"
+      "solver: {timestep: 2e-7 s, duration: 1 s}\n"
+      "machine: {plugin: scene, params: {\n"
+      "  walls: [{type: rectangle, name: rotor, center: [0.05, 0, 0], normal: [0, 1, 0],\n"
+      "           u: [1, 0, 0], size: [0.08, 0.02], material: w, pivot: [0, 0, 0],\n"
+      "           motion: {rotate: {axis: [0, 0, 1], point: [0, 0, 0], speed: %g rad/s}}}],\n"
+      "  balls: [{position: [%g, 0.0035, 0], radius: 1 mm, material: a}]}}\n",
+      RHO, Omega, xb);
+  HdemSim *sim = test_sim(yaml);
+  g_free(yaml);
+  gint32 rotor = hdem_walls_find(&sim->walls, "rotor");
+  const HdemWall *b = hdem_walls_body(&sim->walls, rotor);
+  double torque_work = 0, prev = 0, t_in = NAN, t_out = NAN;
+  for (gint64 s = 0; s < 2000000 && isnan(t_out); s++) {
+    test_step(sim, 1);
+    double P = -b->torque[2] * b->w[2];
+    torque_work += 0.5 * (prev + P) * sim->dt;
+    prev = P;
+    if (b->contacts && isnan(t_in)) t_in = sim->time;
+    if (!b->contacts && !isnan(t_in)) t_out = sim->time;
+  }
+  g_assert_false(isnan(t_out));
+  test_step(sim, 10);
+  const double *v = sim->balls.v[0];
+  double m = ball_mass(R), ke = 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  /* the plate's surface (y = 0 in its frame) meets the ball's surface at x = xb */
+  double v_expect = 2 * Omega * xb;
+  g_test_message("contact %.3g us; ball speed %.6g m/s (2 w r = %.6g); rotor work %.6g J "
+                 "(torque integral %.6g J), ball kinetic energy %.6g J",
+                 1e6 * (t_out - t_in), hypot(v[0], v[1]), v_expect, b->work, torque_work, ke);
+  g_assert_cmpfloat(rel(hypot(v[0], v[1]), v_expect), <, 0.02);
+  g_assert_cmpfloat(rel(b->work, ke), <, 0.01);
+  g_assert_cmpfloat(rel(torque_work, ke), <, 0.01);
+  /* the sweeping plate renews the ball-wall list, not the pair list */
+  g_test_message("neighbour rebuilds: %" G_GINT64_FORMAT " full, %" G_GINT64_FORMAT
+                 " of the ball-wall list alone",
+                 sim->nb.builds, sim->nb.wall_builds);
+  g_assert_cmpint(sim->nb.wall_builds, >, 4 * sim->nb.builds);
+  hdem_sim_free(sim);
+}
+
+/* The index over a body's primitives returns what testing every primitive
+ * returns, entry for entry, for a cylindrical screen of ~2000 wires with a
+ * plane in the same body, before and after the body has moved and turned. */
+static void
+test_index_matches_brute(void)
+{
+  HdemWalls w;
+  hdem_walls_init(&w);
+  double pivot[3] = {0, 0, 0};
+  gint32 body = hdem_walls_create(&w, "screen", 0, pivot);
+  HdemScreen s = {sizeof s, HDEM_SCREEN_CYLINDER, {0, 0, 0}, {0, 0, 1}};
+  s.radius = 0.1;
+  s.height = 0.1;
+  s.opening = 5e-3;
+  s.wire_diameter = 1e-3;
+  GError *e = NULL;
+  g_assert_true(hdem_walls_add_screen(&w, body, &s, &e));
+  g_assert_no_error(e);
+  HdemPrimitive plane = {sizeof plane, HDEM_PRIM_PLANE, {0, 0, -0.01}, {0, 0, 1}};
+  g_assert_true(hdem_walls_add_primitive(&w, body, &plane, &e));
+  g_test_message("cylindrical screen: %" G_GINT64_FORMAT " wires, openings %.3g mm (rings), "
+                 "%.3g mm (axial)",
+                 (gint64)s.n_wires, 1e3 * s.made_opening[0], 1e3 * s.made_opening[1]);
+  g_assert_cmpint(s.n_wires, >, 1000);
+  g_assert_cmpfloat(s.made_opening[0], <=, s.opening * (1 + 1e-12));
+  g_assert_cmpfloat(s.made_opening[1], <=, s.opening * (1 + 1e-12));
+  GRand *rng = g_rand_new_with_seed(7);
+  GArray *a = g_array_new(FALSE, FALSE, sizeof(int32_t));
+  GArray *ref = g_array_new(FALSE, FALSE, sizeof(int32_t));
+  GArray *scratch = g_array_new(FALSE, FALSE, sizeof(int32_t));
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass == 1) { /* a vibrating, spinning pose */
+      HdemWallMotion m = {sizeof m};
+      HdemMotionTerm term = {sizeof term, {1, 0.3, 0}, 0.2, 50.0, 0.4};
+      m.n_terms = 1;
+      m.terms = &term;
+      m.axis[2] = 1;
+      m.point[0] = m.point[1] = m.point[2] = NAN;
+      m.angular_speed = 30;
+      hdem_walls_set_motion(&w, body, hdem_motion_new(&m, &e), 0.0);
+      g_assert_no_error(e);
+      hdem_walls_move(&w, 0.0123, 0.0123);
+    }
+    hdem_walls_index_update(&w);
+    gint64 hits = 0;
+    for (int k = 0; k < 4000; k++) {
+      double c[3] = {g_rand_double_range(rng, -0.12, 0.12), g_rand_double_range(rng, -0.12, 0.12),
+                     g_rand_double_range(rng, -0.02, 0.12)};
+      double r = g_rand_double_range(rng, 0.5e-3, 4e-3);
+      g_array_set_size(a, 0);
+      g_array_set_size(ref, 0);
+      hdem_walls_candidates(&w, c, r, 0.5e-3, a, scratch);
+      hdem_walls_candidates_brute(&w, c, r, 0.5e-3, ref);
+      g_assert_cmpuint(a->len, ==, ref->len);
+      g_assert_cmpmem(a->data, a->len * sizeof(int32_t), ref->data, ref->len * sizeof(int32_t));
+      hits += a->len;
+    }
+    g_test_message("pass %d: %" G_GINT64_FORMAT " wall candidates for 4000 balls, all equal", pass,
+                   hits);
+    g_assert_cmpint(hits, >, 400); /* near the wires and the plane: ~10 % of the balls */
+  }
+  g_array_free(a, TRUE);
+  g_array_free(ref, TRUE);
+  g_array_free(scratch, TRUE);
+  g_rand_free(rng);
+  hdem_walls_clear(&w);
+}
+
+/* A flat screen (opening 5 mm, wire 1 mm): a 4 mm ball over an opening falls
+ * through, a 6 mm ball stays on it, a 30 mm bonded fibre of 2 mm balls lying
+ * flat stays on it although each of its balls would fit through. */
+static void
+test_screen_passage(void)
+{
+  HdemSim *sim = test_sim(
+      "hempdem: 1\n"
+      "materials: {a: {density: 1480 kg/m^3, kn: 1e4 N/m, ks: 1e4 N/m, friction: 0.3}, w: {}}\n"
+      "contacts: [{between: [a, a], model: linear, params: {damping_normal: 0.3}},\n"
+      "           {between: [a, w], model: linear, params: {damping_normal: 0.3}}]\n"
+      "bonds: {glue: {model: parallel_bond, params: {kn: 1e10 Pa/m, ks: 1e10 Pa/m,\n"
+      "        tensile_strength: 1e12 Pa, shear_strength: 1e12 Pa}}}\n"
+      "solver: {timestep: 5e-6 s, gravity: [0, 0, -9.81], duration: 1 s}\n"
+      "machine: {plugin: scene, params: {\n"
+      "  walls: [{type: screen, shape: flat, name: screen, center: [0, 0, 0], normal: [0, 0, 1],\n"
+      "           u: [1, 0, 0], size: [0.048, 0.048], opening: 5 mm, wire_diameter: 1 mm,\n"
+      "           material: w}],\n"
+      "  balls: [{position: [3 mm, 3 mm, 5 mm], radius: 2 mm, material: a},\n"
+      "          {position: [-9 mm, -9 mm, 6 mm], radius: 3 mm, material: a}],\n"
+      "  particles: [{template: fibre, length: 30 mm, diameter: 2 mm, as: cluster, bond: glue,\n"
+      "               material: a, position: [0, 15 mm, 3 mm]}]}}\n");
+  g_assert_cmpint(sim->balls.n, ==, 2 + 16);
+  test_step(sim, 60000); /* 0.3 s */
+  const HdemBalls *B = &sim->balls;
+  double z_small = NAN, z_large = NAN, z_fibre = HUGE_VAL;
+  for (gint64 i = 0; i < B->n; i++) {
+    if (B->id[i] == 0)
+      z_small = B->x[i][2];
+    else if (B->id[i] == 1)
+      z_large = B->x[i][2];
+    else
+      z_fibre = MIN(z_fibre, B->x[i][2]);
+  }
+  g_test_message("after 0.3 s: small ball z = %.2f mm, large ball z = %.2f mm, lowest fibre "
+                 "ball z = %.2f mm",
+                 1e3 * z_small, 1e3 * z_large, 1e3 * z_fibre);
+  g_assert_cmpfloat(z_small, <, -0.2); /* fell freely ~0.44 m: well below the screen */
+  g_assert_cmpfloat(z_large, >, 0.5e-3);
+  g_assert_cmpfloat(z_fibre, >, 0.0);
+  hdem_sim_free(sim);
+}
+
+/* Bad motion input names the key. */
+static void
+test_motion_errors(void)
+{
+  const char *bad[][2] = {
+      {"motion: {translate: {x: [{amplitude: 1 mm, velocity_amplitude: 1 m/s, frequency: 1 Hz}]}}",
+       "either amplitude"},
+      {"motion: {translate: {x: [{amplitude: 1 mm}]}}", "angular_frequency"},
+      {"motion: {rotate: {axis: [0, 0, 0], speed: 10 rad/s}}", "axis must not be zero"},
+      {"motion: {}", "rotate: or translate:"},
+      {"velocity: [1, 0, 0], motion: {rotate: {axis: [0, 0, 1], speed: 1 rad/s}}", "either motion"},
+  };
+  for (guint k = 0; k < G_N_ELEMENTS(bad); k++) {
+    char *yaml = g_strdup_printf(
+        "hempdem: 1\n"
+        "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}, w: {}}\n"
+        "contacts: [{between: [a, w], model: linear}]\n"
+        "solver: {timestep: 1e-5 s, duration: 1 s}\n"
+        "machine: {plugin: scene, params: {\n"
+        "  walls: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: w, %s}],\n"
+        "  balls: [{position: [0, 0, 0.05], radius: 1 mm, material: a}]}}\n",
+        bad[k][0]);
+    GError *e = NULL;
+    HdemNode *root = hdem_config_load_string(yaml, "test.yaml", &e);
+    g_assert_no_error(e);
+    HdemSim *sim = hdem_experiment_setup(root, "test.yaml", test_registry(), TRUE, &e);
+    g_assert_null(sim);
+    g_assert_nonnull(e);
+    g_test_message("%s", e->message);
+    g_assert_true(g_str_has_prefix(e->message, "test.yaml:6:"));
+    g_assert_nonnull(strstr(e->message, bad[k][1]));
+    g_error_free(e);
+    g_free(yaml);
+  }
+}
+
+int
+main(int argc, char **argv)
+{
+  g_test_init(&argc, &argv, NULL);
+  g_test_add_func("/walls/vibration", test_vibration);
+  g_test_add_func("/walls/rotation-ramp", test_rotation_ramp);
+  g_test_add_func("/walls/rotor-impact", test_rotor_impact);
+  g_test_add_func("/walls/index-matches-brute", test_index_matches_brute);
+  g_test_add_func("/walls/screen-passage", test_screen_passage);
+  g_test_add_func("/walls/motion-errors", test_motion_errors);
+  return g_test_run();
+}
