@@ -680,8 +680,10 @@ gboolean
 hdem_sim_forces(HdemSim *sim, GError **error)
 {
   if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return FALSE;
+  double t0 = hdem_clock();
   if (neighbor_update(sim) && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
     sim->dt_stale = TRUE;
+  sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
   row_chunks(&sim->nb.pairs, sim->chunks_pairs);

@@ -505,17 +505,29 @@ gboolean
 hdem_sim_step(HdemSim *sim, GError **error)
 {
   const HdemMachineClass *mc = sim->machine_cls;
+  double t0 = hdem_clock(), t1;
   if (!hook(sim, mc->pre_step, "pre_step", error)) return FALSE;
   if (sim->growths->len) grow(sim, sim->time + sim->dt);
   if (sim->dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
   double dt = sim->dt;
+  t1 = hdem_clock();
+  sim->phase.machine += t1 - t0;
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
   drift(sim, dt);
   sim->time += dt;
   sim->step++;
+  t0 = hdem_clock();
+  sim->phase.integrate += t0 - t1;
   if (!hook(sim, mc->pre_force, "pre_force", error)) return FALSE;
+  t1 = hdem_clock();
+  sim->phase.machine += t1 - t0;
+  double neighbor_before = sim->phase.neighbor;
   if (!hdem_sim_forces(sim, error)) return FALSE;
+  t0 = hdem_clock();
+  sim->phase.forces += t0 - t1 - (sim->phase.neighbor - neighbor_before);
   if (!hook(sim, mc->post_force, "post_force", error)) return FALSE;
+  t1 = hdem_clock();
+  sim->phase.machine += t1 - t0;
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
   for (guint b = 0; b < sim->walls.bodies->len; b++) {
     HdemWall *body = hdem_walls_body(&sim->walls, (gint32)b);
@@ -523,7 +535,11 @@ hdem_sim_step(HdemSim *sim, GError **error)
     body->work += dw;
     sim->e_boundary += dw;
   }
+  t0 = hdem_clock();
+  sim->phase.integrate += t0 - t1;
   if (!hook(sim, mc->end_of_step, "end_of_step", error)) return FALSE;
+  t1 = hdem_clock();
+  sim->phase.machine += t1 - t0;
   /* pieces beyond an outlet leave; then every removal of this step is swept */
   if (!hdem_outflow_step(sim, error)) return FALSE;
   if (sim->balls.n_doomed > 0) {
@@ -539,6 +555,7 @@ hdem_sim_step(HdemSim *sim, GError **error)
       sim->remap = map;
     }
   }
+  sim->phase.outflow += hdem_clock() - t1;
   return TRUE;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glib.h>
+#include <time.h>
 #include "hempdem-plugin.h"
 #include "balls.h"
 #include "bonds.h"
@@ -204,6 +205,13 @@ struct HdemSim {
 
   HdemOutputSettings output;
   double loop_time; /* wall-clock seconds spent in the step loop */
+  struct {          /* wall-clock seconds of the steps, by phase (summary.json phase_times_s) */
+    double integrate; /* kicks, drift, wall motion */
+    double neighbor;  /* rebuild checks and rebuilds of the neighbour lists */
+    double forces;    /* contact, bond and wall forces, without the neighbour part */
+    double machine;   /* the machine's hooks */
+    double outflow;   /* outlets and the sweep of removed balls */
+  } phase;
 
   /* control */
   gboolean stop_requested;
@@ -270,5 +278,14 @@ void hdem_quantities_register_builtin(HdemSim *sim);
 const HdemQuantity *hdem_quantity_find(const HdemSim *sim, const char *name);
 int hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, guint32 flags,
                       HdemQuantityFn fn, void *data);
+
+/* Monotonic wall-clock time (s), for the phase times. */
+static inline double
+hdem_clock(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 G_END_DECLS

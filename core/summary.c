@@ -51,6 +51,21 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_number(j, wall_time);
   hdem_json_key(j, "loop_time_s");
   hdem_json_number(j, sim->loop_time);
+  /* where the loop's time went; "output" is the rest: histories, snapshots, progress */
+  hdem_json_key(j, "phase_times_s");
+  hdem_json_begin_object(j);
+  const double phases[] = {sim->phase.integrate, sim->phase.neighbor, sim->phase.forces,
+                           sim->phase.machine, sim->phase.outflow};
+  const char *names[] = {"integrate", "neighbor", "forces", "machine", "outflow"};
+  double rest = sim->loop_time;
+  for (guint k = 0; k < G_N_ELEMENTS(phases); k++) {
+    hdem_json_key(j, names[k]);
+    hdem_json_number(j, phases[k]);
+    rest -= phases[k];
+  }
+  hdem_json_key(j, "output");
+  hdem_json_number(j, MAX(rest, 0.0));
+  hdem_json_end_object(j);
   hdem_json_key(j, "threads");
   hdem_json_int(j, sim->threads);
   hdem_json_key(j, "seed");
