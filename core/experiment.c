@@ -377,7 +377,9 @@ hdem_experiment_plugin_dirs(const HdemNode *root, const char *path, GError **err
 {
   GPtrArray *dirs = g_ptr_array_new();
   const HdemNode *list = hdem_node_lookup(root, "plugins");
-  char *base = g_path_get_dirname(path);
+  char *dir = g_path_get_dirname(path);
+  char *base = g_canonicalize_filename(dir, NULL); /* absolute, as relative_to must be */
+  g_free(dir);
   gboolean ok = TRUE;
   if (list && list->kind != HDEM_NODE_NULL) {
     if (list->kind != HDEM_NODE_SEQ) {

@@ -424,7 +424,9 @@ params_value(const HdemNode *node, const HdemParam *p, void *field, const HdemPa
       /* relative to the file the value was written in ("<--set>": the working directory) */
       gboolean in_file = node->file && node->file[0] != '<';
       char *dir = in_file ? g_path_get_dirname(node->file) : g_get_current_dir();
-      *(char **)field = g_canonicalize_filename(node->text, dir);
+      char *base = g_canonicalize_filename(dir, NULL); /* a relative file: from the cwd */
+      *(char **)field = g_canonicalize_filename(node->text, base);
+      g_free(base);
       g_free(dir);
       return TRUE;
     }

@@ -189,6 +189,26 @@ class Runs(unittest.TestCase):
         # free fall until then: vz = -g t
         self.assertAlmostEqual(vz[-1, 1] / (-9.81 * vz[-1, 0]), 1.0, places=9)
 
+    def test_relative_paths(self):
+        """A config given by a relative path finds a file it names relative to itself."""
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, "exp"))
+            with open(os.path.join(tmp, "exp", "balls.txt"), "w") as f:
+                f.write("x y z radius\n0 0 1e-3 1e-3\n0.01 0 1e-3 1e-3\n")
+            with open(os.path.join(tmp, "exp", "rel.yaml"), "w") as f:
+                f.write("hempdem: 1\n"
+                        "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, "
+                        "friction: 0.5}}\n"
+                        "contacts: [{between: [a, a], model: linear}]\n"
+                        "solver: {timestep: 1e-5 s, duration: 1e-4 s}\n"
+                        "machine: {plugin: scene, params: {import: [{file: balls.txt, "
+                        "material: a}]}}\n")
+            r = hempdem("run", "--quiet", os.path.join("exp", "rel.yaml"), "--out", "o", cwd=tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("CRITICAL", r.stderr)
+            with open(os.path.join(tmp, "o", "summary.json")) as f:
+                self.assertEqual(json.load(f)["balls"], 2)
+
     def test_cli_basics(self):
         r = hempdem("--version")
         self.assertEqual(r.returncode, 0)
