@@ -55,7 +55,8 @@ plugin_kwargs = {
 }
 # the plugins of this tree; a build tree finds them without installing
 contact_model_names = ['linear', 'parallel_bond', 'hertz_mindlin']
-machine_names = ['scene', 'shear_box', 'tensile_tester', 'compression_platen']
+machine_names = ['scene', 'shear_box', 'tensile_tester', 'compression_platen',
+                 'vibratory_separator']
 build_plugin_dirs = []
 foreach name : contact_model_names
   build_plugin_dirs += meson.project_build_root() / 'contact_models' / name

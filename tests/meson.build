@@ -34,6 +34,7 @@ engine_tests = {
   'shear' : 'test-shear.c',
   'outflow' : 'test-outflow.c',
   'walls' : 'test-walls.c',
+  'separator' : 'test-separator.c',
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),
