@@ -55,7 +55,7 @@ plugin_kwargs = {
 }
 # the plugins of this tree; a build tree finds them without installing
 contact_model_names = ['linear', 'parallel_bond', 'hertz_mindlin']
-machine_names = ['scene', 'shear_box', 'tensile_tester', 'compression_platen',
+machine_names = ['scene', 'shear_box', 'tensile_tester', 'compression_platen', 'hammermill',
                  'vibratory_separator']
 build_plugin_dirs = []
 foreach name : contact_model_names

@@ -34,6 +34,7 @@ engine_tests = {
   'shear' : 'test-shear.c',
   'outflow' : 'test-outflow.c',
   'walls' : 'test-walls.c',
+  'hammermill' : 'test-hammermill.c',
   'separator' : 'test-separator.c',
 }
 foreach name, src : engine_tests

@@ -1,0 +1,1 @@
+shared_module('hammermill', 'hammermill.c', kwargs : plugin_kwargs, dependencies : m)
