@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cluster.h"
+#include "region.h"
 #include "screen.h"
 #include "sweep.h"
 #include "units.h"
@@ -683,6 +684,15 @@ particle_class_count(HdemSim *sim)
   return (int32_t)sim->classes->len;
 }
 
+static int
+region_from_node(HdemSim *sim, const HdemNode *node, HdemRegion *out)
+{
+  GError *e = NULL;
+  if (hdem_region_from_node(node, out, &e)) return HDEM_OK;
+  set_sim_error(sim, e);
+  return HDEM_ERROR;
+}
+
 static const char *
 particle_class_name(HdemSim *sim, int32_t k)
 {
@@ -766,6 +776,7 @@ static const HdemHost host_table = {
     .particle_class_find = particle_class_find,
     .particle_class_count = particle_class_count,
     .particle_class_name = particle_class_name,
+    .region_from_node = region_from_node,
 };
 
 const HdemHost *

@@ -19,6 +19,7 @@ core_sources = files(
   'outflow.c',
   'params.c',
   'quantities.c',
+  'region.c',
   'registry.c',
   'results.c',
   'run.c',

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "region.h"
 #include "results.h"
 #include "sim.h"
 
@@ -192,30 +193,6 @@ static const HdemParam region_table[] = {
 #undef O
 
 /* A region as the scene's random fills write it. */
-typedef struct {
-  int type;                /* 0 box, 1 cylinder */
-  double lo[3], hi[3];     /* box corners (m) */
-  double base[3], axis[3]; /* cylinder base centre (m), axis direction */
-  double radius, height;   /* cylinder (m) */
-} RegionSpec;
-
-static const char *const region_types[] = {"box", "cylinder", NULL};
-#define R(f) offsetof(RegionSpec, f)
-static const HdemParam box_table[] = {
-    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-    {"lo", HDEM_PARAM_VEC3, R(lo), "m", NULL, 0, 0, 0, "lower corner"},
-    {"hi", HDEM_PARAM_VEC3, R(hi), "m", NULL, 0, 0, 0, "upper corner"},
-    {NULL}};
-static const HdemParam cylinder_table[] = {
-    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-    {"base", HDEM_PARAM_VEC3, R(base), "m", NULL, 0, 0, 0, "centre of the base"},
-    {"axis", HDEM_PARAM_VEC3, R(axis), "1", "[0, 0, 1]", 0, 0, 0, "axis direction, base to top"},
-    {"radius", HDEM_PARAM_DOUBLE, R(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-     "radius"},
-    {"height", HDEM_PARAM_DOUBLE, R(height), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-     "height"},
-    {NULL}};
-#undef R
 
 /* The table for an entry, chosen by its `type:` (the one key read first). */
 static const HdemParam *
@@ -232,35 +209,6 @@ choose_table(const HdemNode *item, const char *what, const HdemParam *type_param
   return tables[t];
 }
 
-static gboolean
-read_region(const HdemNode *node, HdemRegion *out, GError **error)
-{
-  static const HdemParam *const tables[] = {box_table, cylinder_table};
-  if (!node || node->kind != HDEM_NODE_MAP) {
-    hdem_node_set_error(error, node,
-                        "expected a region: {type: box, lo, hi} or {type: cylinder, "
-                        "base, axis, radius, height}");
-    return FALSE;
-  }
-  const HdemParam *table = choose_table(node, "a region needs `type: box` or `type: cylinder`",
-                                        &box_table[0], tables, error);
-  RegionSpec r = {0};
-  if (!table || !hdem_params_read(node, table, &r, NULL, error)) return FALSE;
-  memset(out, 0, sizeof *out);
-  out->struct_size = sizeof *out;
-  if (r.type == 0) {
-    out->type = HDEM_REGION_BOX;
-    memcpy(out->lo, r.lo, sizeof out->lo);
-    memcpy(out->hi, r.hi, sizeof out->hi);
-  } else {
-    out->type = HDEM_REGION_CYLINDER;
-    memcpy(out->base, r.base, sizeof out->base);
-    memcpy(out->axis, r.axis, sizeof out->axis);
-    out->radius = r.radius;
-    out->height = r.height;
-  }
-  return TRUE;
-}
 
 static gboolean
 outlet_entry(HdemSim *sim, const HdemNode *item, GError **error)
@@ -283,7 +231,7 @@ outlet_entry(HdemSim *sim, const HdemNode *item, GError **error)
     memcpy(o.normal, s.normal, sizeof o.normal);
   } else {
     o.type = HDEM_OUTLET_REGION;
-    ok = read_region(s.region, &o.region, error);
+    ok = hdem_region_from_node(s.region, &o.region, error);
   }
   GError *e = NULL;
   if (ok && hdem_outlet_add(sim, &o, &e) < 0) {

@@ -92,29 +92,6 @@ static const HdemParam fill_table[] = {
      "particle class label, recorded when they leave through an outlet"},
     {NULL}};
 
-typedef struct {
-  int type;                /* 0 box, 1 cylinder */
-  double lo[3], hi[3];     /* box corners (m) */
-  double base[3], axis[3]; /* cylinder (m, unit) */
-  double radius, height;   /* cylinder (m) */
-} RegionSpec;
-
-static const char *const region_types[] = {"box", "cylinder", NULL};
-#define R(f) offsetof(RegionSpec, f)
-static const HdemParam box_table[] = {
-    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-    {"lo", HDEM_PARAM_VEC3, R(lo), "m", NULL, 0, 0, 0, "lower corner"},
-    {"hi", HDEM_PARAM_VEC3, R(hi), "m", NULL, 0, 0, 0, "upper corner"},
-    {NULL}};
-static const HdemParam cylinder_table[] = {
-    {"type", HDEM_PARAM_CHOICE, R(type), NULL, NULL, 0, 0, 0, "region type", region_types},
-    {"base", HDEM_PARAM_VEC3, R(base), "m", NULL, 0, 0, 0, "centre of the base"},
-    {"axis", HDEM_PARAM_VEC3, R(axis), "1", "[0, 0, 1]", 0, 0, 0, "axis direction"},
-    {"radius", HDEM_PARAM_DOUBLE, R(radius), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-     "radius"},
-    {"height", HDEM_PARAM_DOUBLE, R(height), "m", NULL, 0, HUGE_VAL, HDEM_PARAM_MIN_EXCLUSIVE,
-     "height"},
-    {NULL}};
 
 typedef struct {
   int template_type; /* 0 fibre, 1 core_block, 2 stem, 3 spheres */
@@ -210,33 +187,6 @@ typedef struct {
   size_t n_release;
 } Scene;
 
-static int
-read_region(HdemSim *sim, const HdemNode *node, HdemRegion *out)
-{
-  const HdemNode *type = host->node_get(node, "type");
-  const char *t = host->node_text(type);
-  if (!t) return host->node_error(sim, node, "a region needs `type: box` or `type: cylinder`");
-  RegionSpec r = {0};
-  int cyl = strcmp(t, "cylinder") == 0;
-  if (host->node_read(sim, node, cyl ? cylinder_table : box_table, &r) != HDEM_OK)
-    return HDEM_ERROR;
-  memset(out, 0, sizeof *out);
-  out->struct_size = sizeof *out;
-  if (!cyl) {
-    out->type = HDEM_REGION_BOX;
-    for (int k = 0; k < 3; k++)
-      if (!(r.hi[k] > r.lo[k])) return host->node_error(sim, node, "need hi > lo on every axis");
-    memcpy(out->lo, r.lo, sizeof out->lo);
-    memcpy(out->hi, r.hi, sizeof out->hi);
-  } else {
-    out->type = HDEM_REGION_CYLINDER;
-    memcpy(out->base, r.base, sizeof out->base);
-    memcpy(out->axis, r.axis, sizeof out->axis);
-    out->radius = r.radius;
-    out->height = r.height;
-  }
-  return HDEM_OK;
-}
 
 static int
 scene_balls(HdemSim *sim, const HdemNode *list)
@@ -279,7 +229,7 @@ scene_fills(HdemSim *sim, const HdemNode *list)
     if (!isnan(s.radius_max) && s.radius_max < s.radius)
       return host->node_error(sim, item, "radius_max must be >= radius");
     HdemGenerate g = {sizeof g};
-    if (read_region(sim, s.region, &g.region) != HDEM_OK) return HDEM_ERROR;
+    if (host->region_from_node(sim, s.region, &g.region) != HDEM_OK) return HDEM_ERROR;
     g.count = by_count ? s.count : 0;
     g.porosity = by_porosity ? s.porosity : 0;
     g.radius_min = s.radius;
@@ -417,7 +367,7 @@ scene_particles(Scene *self, HdemSim *sim, const HdemNode *list)
       p.random = 1;
       p.count = s.count != INT64_MIN ? s.count : 0;
       p.mass = isnan(s.mass) ? 0 : s.mass;
-      if (read_region(sim, s.region, &p.region) != HDEM_OK) {
+      if (host->region_from_node(sim, s.region, &p.region) != HDEM_OK) {
         host->free(spheres);
         return HDEM_ERROR;
       }

@@ -747,6 +747,9 @@ struct HdemHost {
   int32_t (*particle_class_find)(HdemSim *sim, const char *name); /* -1 if unknown */
   int32_t (*particle_class_count)(HdemSim *sim);
   const char *(*particle_class_name)(HdemSim *sim, int32_t particle_class);
+  /* a region from YAML: {type: box, lo, hi} or {type: cylinder, base, axis, radius,
+   * height} (axis normalised); HDEM_ERROR with a located error otherwise */
+  int (*region_from_node)(HdemSim *sim, const HdemNode *node, HdemRegion *out);
 };
 
 #ifdef __cplusplus
