@@ -61,6 +61,7 @@ typedef struct {
   double energy;      /* J stored in contacts */
   double bond_energy; /* J stored in bonds */
   double dissipation; /* J dissipated this step */
+  double bond_released; /* J the bonds that broke this step held (their `dissipation`) */
   gint64 contacts;
   gint64 pair_contacts; /* the ball-ball part of contacts */
   double max_ratio;     /* overlap / smaller radius */
@@ -200,7 +201,10 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
       }
     }
     if (sim->want_energy) *estore += energy[c];
-    sums->dissipation += b->dissipation[c];
+    if (t->kind == ENTRY_BOND)
+      sums->bond_released += b->dissipation[c];
+    else
+      sums->dissipation += b->dissipation[c];
   }
   b->n = 0;
 }
@@ -512,6 +516,7 @@ sums_merge(ForceSums *total, const ForceSums *part)
   total->energy += part->energy;
   total->bond_energy += part->bond_energy;
   total->dissipation += part->dissipation;
+  total->bond_released += part->bond_released;
   total->contacts += part->contacts;
   total->pair_contacts += part->pair_contacts;
   total->over += part->over;
@@ -712,6 +717,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   }
   sim->overlap_warnings += sums.over;
   sim->e_contact_dissipation += sums.dissipation;
+  sim->e_bond_broken += sums.bond_released;
   if (sim->want_energy) {
     sim->e_strain = sums.energy;
     sim->e_bond = sums.bond_energy;

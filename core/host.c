@@ -469,6 +469,8 @@ energy(HdemSim *sim, HdemEnergy which)
       return sim->e_contact_dissipation;
     case HDEM_ENERGY_BOUNDARY:
       return sim->e_boundary;
+    case HDEM_ENERGY_BOND_BROKEN:
+      return sim->e_bond_broken;
   }
   return NAN;
 }

@@ -45,6 +45,7 @@ typedef enum {
   Q_POTENTIAL,
   Q_DAMPING,
   Q_DISSIPATION,
+  Q_BOND_BROKEN,
   Q_BOUNDARY,
   Q_TOTAL,
   Q_BALANCE,
@@ -88,6 +89,9 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
     case Q_DISSIPATION:
       *out = sim->e_contact_dissipation;
       break;
+    case Q_BOND_BROKEN:
+      *out = sim->e_bond_broken;
+      break;
     case Q_BOUNDARY:
       *out = sim->e_boundary;
       break;
@@ -100,7 +104,7 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
        * constant when the books balance */
       *out = hdem_sim_kinetic_energy(sim) + sim->e_strain + sim->e_bond +
              hdem_sim_potential_energy(sim) + sim->e_damping + sim->e_contact_dissipation +
-             sim->e_outflow - sim->e_boundary;
+             sim->e_bond_broken + sim->e_outflow - sim->e_boundary;
       break;
     case Q_CONTACTS:
       *out = (double)sim->contacts;
@@ -207,6 +211,7 @@ hdem_quantities_register_builtin(HdemSim *sim)
       {"energy.potential", "J", Q_POTENTIAL},
       {"energy.damping", "J", Q_DAMPING},
       {"energy.contact_dissipation", "J", Q_DISSIPATION},
+      {"energy.bond_broken", "J", Q_BOND_BROKEN},
       {"energy.boundary", "J", Q_BOUNDARY},
       {"energy.total", "J", Q_TOTAL},
       {"energy.balance", "J", Q_BALANCE},

@@ -177,6 +177,7 @@ struct HdemSim {
   double max_overlap_ratio;     /* largest overlap / min radius in the last evaluation */
   double e_damping;             /* J dissipated by local damping */
   double e_contact_dissipation; /* J dissipated in contacts */
+  double e_bond_broken;         /* J: elastic energy the bonds held when they broke */
   double e_boundary;            /* J of work done by walls on balls */
   double e_strain;              /* J stored in contacts at the last energy evaluation */
   double e_bond;                /* J stored in bonds at the last energy evaluation */

@@ -109,6 +109,13 @@ test_mill(void)
   g_assert_cmpfloat(rel(tq, work), <, 0.02);
   g_assert_cmpfloat(mill_result(sim, "power_max"), >, 0);
   g_assert_cmpfloat(mill_result(sim, "kinetic_energy_max"), >, 0);
+  /* with the energy the broken bonds held booked, the balance closes while bonds break */
+  double released = mill_result(sim, "balance_bond_broken");
+  double resid = mill_result(sim, "balance_residual_fraction");
+  g_test_message("energy released by %g broken bonds %g J of %g J rotor work; residual %.2f %%",
+                 broken, released, work, 100 * resid);
+  g_assert_cmpfloat(released, >, 0);
+  g_assert_cmpfloat(fabs(resid), <, 0.02);
   hdem_sim_free(sim);
 }
 

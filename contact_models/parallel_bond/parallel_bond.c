@@ -104,11 +104,15 @@ bond_compute(void *data, const HdemContactBatch *b)
     h[H_FN][c] = fn, h[H_FSX][c] = sx, h[H_FSY][c] = sy, h[H_FSZ][c] = sz;
     h[H_MN][c] = mn, h[H_MSX][c] = mx, h[H_MSY][c] = my, h[H_MSZ][c] = mz;
     h[H_SIGMA][c] = sigma, h[H_TAU][c] = tau;
+    double stored = 0.5 * (fn * fn / (p->kn * A) + fs * fs / (p->ks * A) + mn * mn / (p->ks * J) +
+                           ms * ms / (p->kn * I)); /* J */
     b->dissipation[c] = 0.0;
     int mode = sigma >= p->sigma_c ? 1 : tau >= p->tau_c ? 2 : 0;
     if (mode) {
-      /* broken: no force from now on; the history keeps the state at failure */
+      /* broken: no force from now on; the history keeps the state at failure, and the
+       * energy it held is released (the host books it as energy.bond_broken) */
       b->status[c] = mode;
+      b->dissipation[c] = stored;
       b->fx[c] = b->fy[c] = b->fz[c] = 0.0;
       b->mix[c] = b->miy[c] = b->miz[c] = b->mjx[c] = b->mjy[c] = b->mjz[c] = 0.0;
       if (b->energy) b->energy[c] = 0.0;
@@ -120,9 +124,7 @@ bond_compute(void *data, const HdemContactBatch *b)
     double Mx = mn * nx + mx, My = mn * ny + my, Mz = mn * nz + mz;
     b->mix[c] = Mx, b->miy[c] = My, b->miz[c] = Mz;
     b->mjx[c] = -Mx, b->mjy[c] = -My, b->mjz[c] = -Mz;
-    if (b->energy)
-      b->energy[c] = 0.5 * (fn * fn / (p->kn * A) + fs * fs / (p->ks * A) + mn * mn / (p->ks * J) +
-                            ms * ms / (p->kn * I));
+    if (b->energy) b->energy[c] = stored;
   }
 }
 

@@ -172,6 +172,7 @@ struct Hammermill {
   double e0_potential;             /* J */
   double e0_damping;               /* J */
   double e0_dissipation;           /* J */
+  double e0_bond_broken;           /* J: energy.bond_broken at the start of the measurement */
   int measured;                    /* 1 after the first measurement */
   double ke_last;       /* J: kinetic energy at the last end_of_step (before the outflow) */
   double pe_last;       /* J: potential energy then */
@@ -755,6 +756,7 @@ hammermill_end_of_step(void *data, HdemSim *sim)
     self->e0_potential = host->energy(sim, HDEM_ENERGY_POTENTIAL);
     self->e0_damping = host->energy(sim, HDEM_ENERGY_DAMPING);
     self->e0_dissipation = host->energy(sim, HDEM_ENERGY_CONTACT_DISSIPATION);
+    self->e0_bond_broken = host->energy(sim, HDEM_ENERGY_BOND_BROKEN);
     self->t_last = t - host->timestep(sim);
   }
   double dt = t - self->t_last;
@@ -887,11 +889,13 @@ hammermill_summarize(void *data, HdemSim *sim)
   double dpot = host->energy(sim, HDEM_ENERGY_POTENTIAL) - self->e0_potential;
   double damp = host->energy(sim, HDEM_ENERGY_DAMPING) - self->e0_damping;
   double diss = host->energy(sim, HDEM_ENERGY_CONTACT_DISSIPATION) - self->e0_dissipation;
+  double released = host->energy(sim, HDEM_ENERGY_BOND_BROKEN) - self->e0_bond_broken;
   host->result(sim, "balance_kinetic_change", "J", dke);
   host->result(sim, "balance_strain_change", "J", dstrain);
   host->result(sim, "balance_potential_change", "J", dpot);
   host->result(sim, "balance_damping", "J", damp);
   host->result(sim, "balance_contact_dissipation", "J", diss);
+  host->result(sim, "balance_bond_broken", "J", released);
   /* kinetic and potential energy the removed balls took with them, measured as the drop
    * of the totals over the outflow step (the translational part of the pieces' centres
    * of mass, from the outflow records, beside it) */
@@ -899,7 +903,8 @@ hammermill_summarize(void *data, HdemSim *sim)
   host->result(sim, "balance_outflow_potential", "J", self->out_potential);
   host->result(sim, "outflow_kinetic_centre_of_mass", "J", outflow_ke);
   host->result(sim, "balance_boundary_work", "J", host->energy(sim, HDEM_ENERGY_BOUNDARY));
-  double out = dke + dstrain + dpot + damp + diss + self->out_kinetic + self->out_potential;
+  double out =
+      dke + dstrain + dpot + damp + diss + released + self->out_kinetic + self->out_potential;
   host->result(sim, "balance_residual", "J", self->rotor_work - out);
   host->result(sim, "balance_residual_fraction", "1", (self->rotor_work - out) / self->rotor_work);
   /* breakage and passage */

@@ -578,7 +578,9 @@ typedef enum HdemEnergy {
   HDEM_ENERGY_POTENTIAL,           /* gravitational, -sum m g.x (J) */
   HDEM_ENERGY_DAMPING,             /* dissipated by local damping since the start (J) */
   HDEM_ENERGY_CONTACT_DISSIPATION, /* dissipated in contacts (friction, viscous) (J) */
-  HDEM_ENERGY_BOUNDARY             /* work done by walls on the balls since the start (J) */
+  HDEM_ENERGY_BOUNDARY,            /* work done by walls on the balls since the start (J) */
+  /* ABI 1.1 */
+  HDEM_ENERGY_BOND_BROKEN /* elastic energy the bonds held when they broke, since the start (J) */
 } HdemEnergy;
 
 /* A quantity a machine publishes. `out` receives dims values (1 or 3).
