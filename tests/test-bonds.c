@@ -73,6 +73,11 @@ test_axial(void)
   for (guint k = 0; k < broken; k++)
     g_assert_cmpint(g_array_index(sim->bonds.breaks, HdemBondBreak, k).mode, ==, 1); /* tension */
   g_assert_cmpint(sim->bonds.n, ==, n - 1 - (gint64)broken);
+  /* each bond that broke held (sigma_c A)^2 / (2 kn A), released as energy.bond_broken */
+  double held = 0.5 * sigma_c * sigma_c * A / KN;
+  g_test_message("released %.6g J by %u bonds, (sigma_c A)^2 / (2 kn A) each = %.6g J (%.2e)",
+                 sim->e_bond_broken, broken, held, rel(sim->e_bond_broken, broken * held));
+  g_assert_cmpfloat(rel(sim->e_bond_broken, broken * held), <, 0.02);
   hdem_sim_free(sim);
 }
 
