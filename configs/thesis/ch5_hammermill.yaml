@@ -42,14 +42,8 @@
 # not for the whole grinding (the thesis does not give its duration). The time step
 # is about 7e-7 s (auto, safety 0.2): 41,000 steps a member. Cost: 1-4 CPU-s per gram
 # of feed per 0.01 s (the denser feeds cost more per gram), about 0.5 CPU-h for the
-# nine members: 15-45 min with --jobs 2 on 2 cores. The full sweep has not been run
-# yet. Member 000 (32.8 g = 14 segments at 1000 rpm) took 1.5 CPU-min and gave: max
-# power, mean of the six hammers, 5.85 kW in the slice (14.6 kW for the whole mill;
-# thesis 4.52 kW at 80 g), at 9.8 ms; specific kinetic energy 0.27 kWh/t (thesis
-# 0.09-2.14), specific strain energy 0.015 kWh/t (thesis 1.93-8.68), rotor work
-# 1.15 kWh/t; 9919 bonds broken, 68 % of the mass passed (mostly single balls, the
-# longest piece 27 mm); balls reached the hammer plates (overlap ratio 1), 148 % of a
-# radius in some contact.
+# nine members: measured 1868 CPU-s (31 min of one core; 36 min wall with --jobs 2 on a
+# busy 2-core machine). Results: docs/reproduction.md, chapter 5.
 #
 # Outputs per member (summary.json): power_max / hammer_power_max (total and mean of
 # the six), power_mean, specific_kinetic_energy, specific_strain_energy, rotor_work

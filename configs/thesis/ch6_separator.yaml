@@ -43,9 +43,9 @@
 #     This is the weakest scaling: the thesis's curve (Fig. 6.12) rises slowly first
 #     and faster later, over minutes.
 #
-# Cost: about 3,000 balls at dt = 1.67e-6 s, 720,000 steps per member; the three
-# gyratory members took 9.1 min wall (398 s CPU) with --jobs 2 on the 2-core test
-# machine, so the six members of this sweep take about 20 min.
+# Cost: about 3,000 balls at dt = 1.67e-6 s, 720,000 steps per member; the six members
+# took 775 CPU-s (13 min of one core; 22 min wall with --jobs 2 on a busy 2-core
+# machine). Results: docs/reproduction.md, chapter 6.
 hempdem: 1
 name: ch6_separator
 seed: 1
