@@ -194,22 +194,6 @@ static const HdemParam region_table[] = {
 
 /* A region as the scene's random fills write it. */
 
-/* The table for an entry, chosen by its `type:` (the one key read first). */
-static const HdemParam *
-choose_table(const HdemNode *item, const char *what, const HdemParam *type_param,
-             const HdemParam *const *tables, GError **error)
-{
-  const HdemNode *type = hdem_node_lookup(item, "type");
-  if (!type) {
-    hdem_node_set_error(error, item, "%s", what);
-    return NULL;
-  }
-  int t = 0;
-  if (!hdem_param_parse(type, type_param, &t, NULL, error)) return NULL;
-  return tables[t];
-}
-
-
 static gboolean
 outlet_entry(HdemSim *sim, const HdemNode *item, GError **error)
 {
@@ -218,10 +202,12 @@ outlet_entry(HdemSim *sim, const HdemNode *item, GError **error)
     hdem_node_set_error(error, item, "expected an outlet: {name, type: plane | region, ...}");
     return FALSE;
   }
-  const HdemParam *table = choose_table(item, "missing required key 'type' (one of: plane, region)",
-                                        &plane_table[1], tables, error);
   OutletSpec s = {0};
-  if (!table || !hdem_params_read(item, table, &s, NULL, error)) return FALSE;
+  if (!hdem_param_choose(item, &plane_table[1], &s.type, NULL,
+                         "missing required key 'type' (one of: plane, region)", error))
+    return FALSE;
+  const HdemParam *table = tables[s.type];
+  if (!hdem_params_read(item, table, &s, NULL, error)) return FALSE;
   HdemOutlet o = {sizeof o};
   o.name = s.name;
   gboolean ok = TRUE;

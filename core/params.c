@@ -653,3 +653,15 @@ hdem_params_defaults(const HdemParam *table, void *out, GError **error)
     }
   return TRUE;
 }
+
+gboolean
+hdem_param_choose(const HdemNode *item, const HdemParam *param, int *value,
+                  const HdemParamContext *ctx, const char *missing, GError **error)
+{
+  const HdemNode *node = hdem_node_lookup(item, param->name);
+  if (!node) {
+    hdem_node_set_error(error, item, "%s", missing);
+    return FALSE;
+  }
+  return hdem_param_parse(node, param, value, ctx, error);
+}

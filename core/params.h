@@ -55,6 +55,12 @@ gboolean hdem_params_defaults(const HdemParam *table, void *out, GError **error)
 gboolean hdem_param_parse(const HdemNode *node, const HdemParam *param, void *field,
                           const HdemParamContext *ctx, GError **error);
 
+/* The choice entry `param` of map `item` (the key that selects which table
+ * reads the rest, e.g. `type:`) into *value; the key must be there, else
+ * *error is `missing` located at the map. */
+gboolean hdem_param_choose(const HdemNode *item, const HdemParam *param, int *value,
+                           const HdemParamContext *ctx, const char *missing, GError **error);
+
 /* Frees what hdem_params_read allocated inside `out` (strings, and the trees
  * of NODE parameters that came from their default) and sets those fields to
  * NULL. */

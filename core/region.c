@@ -40,13 +40,9 @@ hdem_region_from_node(const HdemNode *node, HdemRegion *out, GError **error)
                         "radius, height}");
     return FALSE;
   }
-  const HdemNode *type = hdem_node_lookup(node, "type");
-  if (!type) {
-    hdem_node_set_error(error, node, "a region needs `type: box` or `type: cylinder`");
-    return FALSE;
-  }
   RegionSpec r = {0};
-  if (!hdem_param_parse(type, &box_table[0], &r.type, NULL, error) ||
+  if (!hdem_param_choose(node, &box_table[0], &r.type, NULL,
+                         "a region needs `type: box` or `type: cylinder`", error) ||
       !hdem_params_read(node, r.type == 0 ? box_table : cylinder_table, &r, NULL, error))
     return FALSE;
   memset(out, 0, sizeof *out);

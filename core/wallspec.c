@@ -366,21 +366,15 @@ entry_table(const HdemNode *item, WallSpec *s, const HdemParamContext *ctx, GErr
   static const HdemParam shape_only[] = {
       {"shape", HDEM_PARAM_CHOICE, O(shape), NULL, NULL, 0, 0, 0, "screen shape", screen_shapes},
       {NULL}};
-  const HdemNode *type_node = hdem_node_lookup(item, "type");
-  if (!type_node) {
-    hdem_node_set_error(error, item,
-                        "missing required key 'type' (one of: plane, rectangle, "
-                        "disc, cylinder, segment, screen)");
+  if (!hdem_param_choose(item, &type_only[0], &s->type, ctx,
+                         "missing required key 'type' (one of: plane, rectangle, disc, cylinder, "
+                         "segment, screen)",
+                         error))
     return NULL;
-  }
-  if (!hdem_param_parse(type_node, &type_only[0], &s->type, ctx, error)) return NULL;
   if (s->type != TYPE_SCREEN) return tables[s->type];
-  const HdemNode *shape_node = hdem_node_lookup(item, "shape");
-  if (!shape_node) {
-    hdem_node_set_error(error, item, "a screen needs `shape: flat` or `shape: cylinder`");
+  if (!hdem_param_choose(item, &shape_only[0], &s->shape, ctx,
+                         "a screen needs `shape: flat` or `shape: cylinder`", error))
     return NULL;
-  }
-  if (!hdem_param_parse(shape_node, &shape_only[0], &s->shape, ctx, error)) return NULL;
   return s->shape == 0 ? flat_screen_table : cylinder_screen_table;
 }
 
