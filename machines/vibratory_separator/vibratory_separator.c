@@ -205,10 +205,11 @@ typedef struct {
 
 typedef struct Sep Sep;
 
-/* What a per-class quantity reads. */
+/* What a quantity reads: one of these, or (>= 0) the mass passed of that class. */
+enum { SEP_Q_PASSED = -1, SEP_Q_FRACTION = -2, SEP_Q_ON_SCREEN = -3, SEP_Q_DECK = -4 };
 typedef struct {
   Sep *self; /* the machine */
-  int group; /* class index (group order) */
+  int what;  /* SEP_Q_*, or a class index (group order) */
 } SepRef;
 
 struct Sep {
@@ -241,7 +242,7 @@ struct Sep {
   size_t next_time;            /* first report time not reached */
   double at_passed[SEP_MAX_TIMES][N_GROUP]; /* kg passed per class at each report time */
   double at_total[SEP_MAX_TIMES];           /* kg passed at each report time */
-  SepRef ref[N_GROUP];                      /* data of the per-class quantities */
+  SepRef ref[N_GROUP + 4];                  /* data of the quantities (sep_quantities) */
 };
 
 /* ---------------- bookkeeping ---------------- */
@@ -333,49 +334,28 @@ sep_measure(Sep *self, HdemSim *sim)
 /* ---------------- quantities ---------------- */
 
 static int
-sep_q_passed(void *data, HdemSim *sim, int64_t select, double *out)
+sep_quantity(void *data, HdemSim *sim, int64_t select, double *out)
 {
   (void)select;
-  sep_measure(data, sim);
-  out[0] = ((Sep *)data)->passed_total;
-  return HDEM_OK;
-}
-
-static int
-sep_q_passed_fraction(void *data, HdemSim *sim, int64_t select, double *out)
-{
-  (void)select;
-  Sep *self = data;
+  const SepRef *r = data;
+  Sep *self = r->self;
   sep_measure(self, sim);
-  out[0] = self->feed_total > 0 ? self->passed_total / self->feed_total : 0.0;
-  return HDEM_OK;
-}
-
-static int
-sep_q_on_screen(void *data, HdemSim *sim, int64_t select, double *out)
-{
-  (void)select;
-  sep_measure(data, sim);
-  out[0] = ((Sep *)data)->above_total;
-  return HDEM_OK;
-}
-
-static int
-sep_q_class(void *data, HdemSim *sim, int64_t select, double *out)
-{
-  (void)select;
-  SepRef *r = data;
-  sep_measure(r->self, sim);
-  out[0] = r->self->passed[r->group];
-  return HDEM_OK;
-}
-
-static int
-sep_q_deck(void *data, HdemSim *sim, int64_t select, double *out)
-{
-  (void)select;
-  sep_measure(data, sim);
-  memcpy(out, ((Sep *)data)->deck, 3 * sizeof *out);
+  switch (r->what) {
+    case SEP_Q_PASSED:
+      out[0] = self->passed_total;
+      break;
+    case SEP_Q_FRACTION:
+      out[0] = self->feed_total > 0 ? self->passed_total / self->feed_total : 0.0;
+      break;
+    case SEP_Q_ON_SCREEN:
+      out[0] = self->above_total;
+      break;
+    case SEP_Q_DECK:
+      memcpy(out, self->deck, 3 * sizeof *out);
+      break;
+    default:
+      out[0] = self->passed[r->what];
+  }
   return HDEM_OK;
 }
 
@@ -747,22 +727,24 @@ sep_times(Sep *self, HdemSim *sim)
 static int
 sep_quantities(Sep *self, HdemSim *sim)
 {
-  if (host->quantity_add(sim, "mass_passed", "kg", 1, HDEM_QUANTITY_RECORD, sep_q_passed, self) !=
-          HDEM_OK ||
-      host->quantity_add(sim, "mass_passed_fraction", "1", 1, HDEM_QUANTITY_RECORD,
-                         sep_q_passed_fraction, self) != HDEM_OK ||
-      host->quantity_add(sim, "mass_on_screen", "kg", 1, HDEM_QUANTITY_RECORD, sep_q_on_screen,
-                         self) != HDEM_OK ||
-      host->quantity_add(sim, "deck_displacement", "m", 3, HDEM_QUANTITY_RECORD, sep_q_deck,
-                         self) != HDEM_OK)
-    return HDEM_ERROR;
-  for (int g = 0; g < N_GROUP; g++) {
+  static const struct {
+    const char *name, *unit;
+    int dims, what;
+  } fixed[] = {{"mass_passed", "kg", 1, SEP_Q_PASSED},
+               {"mass_passed_fraction", "1", 1, SEP_Q_FRACTION},
+               {"mass_on_screen", "kg", 1, SEP_Q_ON_SCREEN},
+               {"deck_displacement", "m", 3, SEP_Q_DECK}};
+  for (int k = 0; k < N_GROUP + 4; k++) {
     char name[64];
-    snprintf(name, sizeof name, "mass_passed.%s", group_names[g]);
-    self->ref[g].self = self;
-    self->ref[g].group = g;
-    if (host->quantity_add(sim, name, "kg", 1, HDEM_QUANTITY_RECORD, sep_q_class, &self->ref[g]) !=
-        HDEM_OK)
+    SepRef *r = &self->ref[k];
+    r->self = self;
+    r->what = k < 4 ? fixed[k].what : k - 4;
+    if (k < 4)
+      snprintf(name, sizeof name, "%s", fixed[k].name);
+    else
+      snprintf(name, sizeof name, "mass_passed.%s", group_names[k - 4]);
+    if (host->quantity_add(sim, name, k < 4 ? fixed[k].unit : "kg", k < 4 ? fixed[k].dims : 1,
+                           HDEM_QUANTITY_RECORD, sep_quantity, r) != HDEM_OK)
       return HDEM_ERROR;
   }
   return HDEM_OK;
