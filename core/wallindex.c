@@ -219,10 +219,6 @@ void
 hdem_walls_candidates(const HdemWalls *w, const double c[3], double r, double margin, GArray *out,
                       GArray *scratch)
 {
-  if (w->no_index) {
-    hdem_walls_candidates_brute(w, c, r, margin, out);
-    return;
-  }
   double reach = r + margin;
   for (guint i = 0; i < w->bodies->len; i++) {
     const HdemWall *b = hdem_walls_body(w, (gint32)i);

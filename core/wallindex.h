@@ -46,7 +46,7 @@ void hdem_walls_index_update(HdemWalls *w);
 void hdem_walls_candidates(const HdemWalls *w, const double c[3], double r, double margin,
                            GArray *out, GArray *scratch);
 
-/* The reference: every primitive tested (tests, and HdemWalls.no_index). */
+/* The reference: every primitive tested (tests). */
 void hdem_walls_candidates_brute(const HdemWalls *w, const double c[3], double r, double margin,
                                  GArray *out);
 

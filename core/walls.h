@@ -38,7 +38,6 @@ typedef struct HdemWalls {
   GArray *prims0;    /* HdemPrimitive as built (body frame at build time) */
   GArray *prims;     /* HdemPrimitive at the current pose (world) */
   GArray *prim_body; /* int32_t: body of each primitive */
-  gboolean no_index; /* search every primitive (the reference, for tests and timing) */
 } HdemWalls;
 
 void hdem_walls_init(HdemWalls *w);
