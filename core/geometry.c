@@ -1,5 +1,6 @@
 /* geometry.c — sphere against wall primitive: the closest surface point. */
 #include "geometry.h"
+#include "vec3.h"
 
 #include <math.h>
 
@@ -7,12 +8,6 @@ GQuark
 hdem_geometry_error_quark(void)
 {
   return g_quark_from_static_string("hdem-geometry-error-quark");
-}
-
-static inline double
-dot3(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 static inline void
@@ -50,9 +45,9 @@ perpendicular(const double n[3], double out[3])
   if (fabs(n[2]) < fabs(n[k])) k = 2;
   double e[3] = {0.0, 0.0, 0.0};
   e[k] = 1.0;
-  double s = n[k] / dot3(n, n);
+  double s = n[k] / hdem_dot3(n, n);
   for (int i = 0; i < 3; i++) out[i] = e[i] - s * n[i];
-  double l = sqrt(dot3(out, out));
+  double l = sqrt(hdem_dot3(out, out));
   for (int i = 0; i < 3; i++) out[i] /= l;
 }
 
@@ -72,7 +67,7 @@ query_plane(const HdemPrimitive *prim, const double c[3], double r, double margi
 {
   double w[3];
   sub3(c, prim->p, w);
-  double h = dot3(w, prim->n);
+  double h = hdem_dot3(w, prim->n);
   if (h < -r || !(h < r + margin)) return FALSE;
   *dist = h;
   normal[0] = -prim->n[0];
@@ -88,11 +83,11 @@ query_rectangle(const HdemPrimitive *prim, const double c[3], double r, double m
   const double *n = prim->n, *u = prim->u;
   double w[3], v[3];
   sub3(c, prim->p, w);
-  double h = dot3(w, n);
+  double h = hdem_dot3(w, n);
   double reach = r + margin;
   if (!(fabs(h) < reach)) return FALSE;
   cross3(n, u, v);
-  double s = dot3(w, u), t = dot3(w, v);
+  double s = hdem_dot3(w, u), t = hdem_dot3(w, v);
   double ha = 0.5 * prim->a, hb = 0.5 * prim->b;
   double ds = clamp(s, -ha, ha) - s, dt = clamp(t, -hb, hb) - t;
   if (ds == 0.0 && dt == 0.0) {
@@ -114,11 +109,11 @@ query_disc(const HdemPrimitive *prim, const double c[3], double r, double margin
   const double *n = prim->n;
   double w[3];
   sub3(c, prim->p, w);
-  double h = dot3(w, n);
+  double h = hdem_dot3(w, n);
   double reach = r + margin;
   if (!(fabs(h) < reach)) return FALSE;
   double wp[3] = {w[0] - h * n[0], w[1] - h * n[1], w[2] - h * n[2]};
-  double rho2 = dot3(wp, wp), a = prim->a, hole = prim->b;
+  double rho2 = hdem_dot3(wp, wp), a = prim->a, hole = prim->b;
   if (rho2 <= a * a && rho2 >= hole * hole) {
     *dist = fabs(h);
     plate_normal(n, h, normal);
@@ -146,9 +141,9 @@ query_cylinder(const HdemPrimitive *prim, const double c[3], double r, double ma
   const double *n = prim->n;
   double w[3], e[3];
   sub3(c, prim->p, w);
-  double z = dot3(w, n);
+  double z = hdem_dot3(w, n);
   double wr[3] = {w[0] - z * n[0], w[1] - z * n[1], w[2] - z * n[2]};
-  double rho = sqrt(dot3(wr, wr));
+  double rho = sqrt(hdem_dot3(wr, wr));
   double a = prim->a;
   /* g: radial distance to the tube, positive on the active side */
   double g = prim->side < 0 ? a - rho : rho - a;
@@ -182,9 +177,9 @@ query_segment(const HdemPrimitive *prim, const double c[3], double r, double mar
   double ab[3], w[3];
   sub3(prim->u, prim->p, ab);
   sub3(c, prim->p, w);
-  double t = clamp(dot3(w, ab) / dot3(ab, ab), 0.0, 1.0);
+  double t = clamp(hdem_dot3(w, ab) / hdem_dot3(ab, ab), 0.0, 1.0);
   double x[3] = {t * ab[0] - w[0], t * ab[1] - w[1], t * ab[2] - w[2]}; /* c -> axis point */
-  double l = sqrt(dot3(x, x));
+  double l = sqrt(hdem_dot3(x, x));
   double d = l - prim->a;
   if (!(d < r + margin)) return FALSE;
   *dist = d;
@@ -192,7 +187,7 @@ query_segment(const HdemPrimitive *prim, const double c[3], double r, double mar
     for (int i = 0; i < 3; i++) normal[i] = x[i] / l;
   } else {
     double axis[3];
-    double la = sqrt(dot3(ab, ab));
+    double la = sqrt(hdem_dot3(ab, ab));
     for (int i = 0; i < 3; i++) axis[i] = ab[i] / la;
     perpendicular(axis, normal);
   }
@@ -205,14 +200,14 @@ query_segment(const HdemPrimitive *prim, const double c[3], double r, double mar
 static gboolean
 triangle_closest(const double ab[3], const double ac[3], const double ap[3], double out[3])
 {
-  double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
+  double d1 = hdem_dot3(ab, ap), d2 = hdem_dot3(ac, ap);
   if (d1 <= 0.0 && d2 <= 0.0) {
     out[0] = out[1] = out[2] = 0.0;
     return TRUE;
   }
   double bp[3];
   sub3(ap, ab, bp);
-  double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
+  double d3 = hdem_dot3(ab, bp), d4 = hdem_dot3(ac, bp);
   if (d3 >= 0.0 && d4 <= d3) {
     for (int i = 0; i < 3; i++) out[i] = ab[i];
     return TRUE;
@@ -225,7 +220,7 @@ triangle_closest(const double ab[3], const double ac[3], const double ap[3], dou
   }
   double cp[3];
   sub3(ap, ac, cp);
-  double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
+  double d5 = hdem_dot3(ab, cp), d6 = hdem_dot3(ac, cp);
   if (d6 >= 0.0 && d5 <= d6) {
     for (int i = 0; i < 3; i++) out[i] = ac[i];
     return TRUE;
@@ -256,14 +251,14 @@ query_triangle(const HdemPrimitive *prim, const double c[3], double r, double ma
   double reach = r + margin;
   if (!triangle_closest(ab, ac, ap, y)) {
     /* over the face: the height along n, exact for a centre on the face */
-    double h = dot3(ap, prim->n);
+    double h = hdem_dot3(ap, prim->n);
     if (!(fabs(h) < reach)) return FALSE;
     *dist = fabs(h);
     plate_normal(prim->n, h, normal);
     return TRUE;
   }
   double x[3] = {y[0] - ap[0], y[1] - ap[1], y[2] - ap[2]};
-  double d = sqrt(dot3(x, x));
+  double d = sqrt(hdem_dot3(x, x));
   if (!(d < reach)) return FALSE;
   *dist = d;
   if (d > 0.0) {
@@ -299,7 +294,7 @@ hdem_primitive_query(const HdemPrimitive *prim, const double c[3], double r, dou
 static void
 circle_extent(const double n[3], double a, double ext[3])
 {
-  double nn = dot3(n, n);
+  double nn = hdem_dot3(n, n);
   ext[0] = a * sqrt((n[1] * n[1] + n[2] * n[2]) / nn);
   ext[1] = a * sqrt((n[0] * n[0] + n[2] * n[2]) / nn);
   ext[2] = a * sqrt((n[0] * n[0] + n[1] * n[1]) / nn);
@@ -401,7 +396,7 @@ unit(double v[3])
   double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
   if (!(m > 0.0)) return FALSE;
   double s[3] = {v[0] / m, v[1] / m, v[2] / m}; /* avoids under- and overflow */
-  double l = sqrt(dot3(s, s));
+  double l = sqrt(hdem_dot3(s, s));
   for (int i = 0; i < 3; i++) v[i] = s[i] / l;
   return TRUE;
 }
@@ -450,7 +445,7 @@ hdem_primitive_normalise(HdemPrimitive *prim, GError **error)
           !check_size(type, "a (size along u)", x.a, error) ||
           !check_size(type, "b (size along n x u)", x.b, error))
         return FALSE;
-      double un = dot3(x.u, x.n);
+      double un = hdem_dot3(x.u, x.n);
       for (int i = 0; i < 3; i++) x.u[i] -= un * x.n[i];
       if (!(max_abs(x.u) > tiny) || !unit(x.u)) {
         g_set_error(error, HDEM_GEOMETRY_ERROR, HDEM_GEOMETRY_ERROR_INVALID,
@@ -503,9 +498,9 @@ hdem_primitive_normalise(HdemPrimitive *prim, GError **error)
       sub3(x.q, x.p, ac);
       sub3(x.q, x.u, bc);
       cross3(ab, ac, m);
-      double edge2 = fmax(dot3(ab, ab), fmax(dot3(ac, ac), dot3(bc, bc)));
+      double edge2 = fmax(hdem_dot3(ab, ab), fmax(hdem_dot3(ac, ac), hdem_dot3(bc, bc)));
       /* |m| = twice the area; compare with the longest edge squared */
-      if (!(sqrt(dot3(m, m)) > tiny * edge2) || !unit(m)) {
+      if (!(sqrt(hdem_dot3(m, m)) > tiny * edge2) || !unit(m)) {
         g_set_error(error, HDEM_GEOMETRY_ERROR, HDEM_GEOMETRY_ERROR_INVALID,
                     "%s: corners p, u, q must not be collinear (zero area)", type);
         return FALSE;
@@ -577,7 +572,7 @@ hdem_quat_mul(const double a[4], const double b[4], double out[4])
 void
 hdem_quat_integrate(double q[4], const double w[3], double dt)
 {
-  double wl = sqrt(dot3(w, w));
+  double wl = sqrt(hdem_dot3(w, w));
   double r[4] = {q[0], q[1], q[2], q[3]};
   if (wl > 0.0) {
     double half = 0.5 * wl * dt;

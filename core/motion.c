@@ -6,18 +6,7 @@
 
 #include "config.h"
 #include "geometry.h"
-
-static gboolean
-finite3(const double v[3])
-{
-  return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
-
-static double
-norm3(const double v[3])
-{
-  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
+#include "vec3.h"
 
 HdemMotion *
 hdem_motion_new(const HdemWallMotion *src, GError **error)
@@ -38,7 +27,7 @@ hdem_motion_new(const HdemWallMotion *src, GError **error)
   } while (0)
   HdemMotion *m = g_new0(HdemMotion, 1);
   if (!isfinite(s.start)) FAIL("wall motion: start must be a finite time, got %g", s.start);
-  if (!finite3(s.velocity)) FAIL("wall motion: the constant velocity must be finite");
+  if (!hdem_finite3(s.velocity)) FAIL("wall motion: the constant velocity must be finite");
   if (s.n_terms > HDEM_MOTION_MAX_TERMS)
     FAIL("wall motion: %zu oscillating terms, at most %d", s.n_terms, HDEM_MOTION_MAX_TERMS);
   if (s.n_terms > 0 && !s.terms) FAIL("wall motion: n_terms > 0 but terms is NULL");
@@ -50,8 +39,8 @@ hdem_motion_new(const HdemWallMotion *src, GError **error)
     FAIL("wall motion: terms[0].struct_size %zu is smaller than HdemMotionTerm", stride);
   for (size_t k = 0; k < s.n_terms; k++) {
     const HdemMotionTerm *t = (const HdemMotionTerm *)((const char *)s.terms + k * stride);
-    double l = norm3(t->direction);
-    if (!finite3(t->direction) || !(l > 0))
+    double l = hdem_norm3(t->direction);
+    if (!hdem_finite3(t->direction) || !(l > 0))
       FAIL("wall motion: term %zu: direction must be a finite non-zero vector", k);
     if (!isfinite(t->amplitude) || !isfinite(t->phase))
       FAIL("wall motion: term %zu: amplitude and phase must be finite", k);
@@ -63,8 +52,8 @@ hdem_motion_new(const HdemWallMotion *src, GError **error)
     w->omega = t->omega;
     w->phase = t->phase;
   }
-  double al = norm3(s.axis);
-  if (!finite3(s.axis)) FAIL("wall motion: the rotation axis must be finite");
+  double al = hdem_norm3(s.axis);
+  if (!hdem_finite3(s.axis)) FAIL("wall motion: the rotation axis must be finite");
   if (al > 0) {
     m->rotates = TRUE;
     for (int a = 0; a < 3; a++) m->axis[a] = s.axis[a] / al;
@@ -76,7 +65,7 @@ hdem_motion_new(const HdemWallMotion *src, GError **error)
     m->ramp = s.ramp;
   }
   for (int a = 0; a < 3; a++) m->point[a] = s.point[a];
-  if (!isnan(s.point[0]) && !finite3(s.point))
+  if (!isnan(s.point[0]) && !hdem_finite3(s.point))
     FAIL("wall motion: the axis point must be finite (or NAN for the pivot)");
 #undef FAIL
   return m;

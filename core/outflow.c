@@ -9,6 +9,7 @@
 #include "region.h"
 #include "results.h"
 #include "sim.h"
+#include "vec3.h"
 
 /* Pieces of up to this many balls get their length from every pair. */
 #define EXACT_LENGTH_BALLS 200
@@ -81,18 +82,6 @@ hdem_particle_class_intern(HdemSim *sim, const char *label, GError **error)
 
 /* ---------------- outlets ---------------- */
 
-static double
-norm3(const double a[3])
-{
-  return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-}
-
-static gboolean
-finite3(const double a[3])
-{
-  return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
-}
-
 gint32
 hdem_outlet_add(HdemSim *sim, const HdemOutlet *o, GError **error)
 {
@@ -118,8 +107,8 @@ hdem_outlet_add(HdemSim *sim, const HdemOutlet *o, GError **error)
   HdemOutletState s = {0};
   s.type = o->type;
   if (o->type == HDEM_OUTLET_PLANE) {
-    double n = norm3(o->normal);
-    if (!finite3(o->point) || !(n > 0) || !isfinite(n))
+    double n = hdem_norm3(o->normal);
+    if (!hdem_finite3(o->point) || !(n > 0) || !isfinite(n))
       FAIL("outlet '%s': a plane needs a finite point and a non-zero normal", name);
     memcpy(s.point, o->point, sizeof s.point);
     for (int k = 0; k < 3; k++) s.normal[k] = o->normal[k] / n;
@@ -132,9 +121,9 @@ hdem_outlet_add(HdemSim *sim, const HdemOutlet *o, GError **error)
         if (!(R->hi[k] > R->lo[k]) || !isfinite(R->lo[k]) || !isfinite(R->hi[k]))
           FAIL("outlet '%s': a box region needs finite corners with hi > lo on every axis", name);
     } else if (R->type == HDEM_REGION_CYLINDER) {
-      double n = norm3(R->axis);
-      if (!finite3(R->base) || !(n > 0) || !isfinite(n) || !(R->radius > 0) || !(R->height > 0) ||
-          !isfinite(R->radius) || !isfinite(R->height))
+      double n = hdem_norm3(R->axis);
+      if (!hdem_finite3(R->base) || !(n > 0) || !isfinite(n) || !(R->radius > 0) ||
+          !(R->height > 0) || !isfinite(R->radius) || !isfinite(R->height))
         FAIL("outlet '%s': a cylinder region needs a finite base, a non-zero axis and a "
              "positive radius and height",
              name);
@@ -437,7 +426,7 @@ static inline double
 span(const HdemBalls *B, gint64 i, gint64 j)
 {
   double d[3] = {B->x[i][0] - B->x[j][0], B->x[i][1] - B->x[j][1], B->x[i][2] - B->x[j][2]};
-  return norm3(d) + B->radius[i] + B->radius[j];
+  return hdem_norm3(d) + B->radius[i] + B->radius[j];
 }
 
 /* The longest dimension of a piece: the largest span over its ball pairs

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "vec3.h"
 
 typedef struct {
   int type;                /* 0 box, 1 cylinder */
@@ -58,7 +59,7 @@ hdem_region_from_node(const HdemNode *node, HdemRegion *out, GError **error)
     memcpy(out->hi, r.hi, sizeof out->hi);
     return TRUE;
   }
-  double l = sqrt(r.axis[0] * r.axis[0] + r.axis[1] * r.axis[1] + r.axis[2] * r.axis[2]);
+  double l = hdem_norm3(r.axis);
   if (!(l > 0) || !isfinite(l)) {
     hdem_node_set_error(error, hdem_node_lookup(node, "axis"),
                         "the axis must be a non-zero vector");

@@ -5,23 +5,12 @@
 #include <string.h>
 
 #include "config.h"
-
-static double
-dot3(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static gboolean
-finite3(const double v[3])
-{
-  return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
+#include "vec3.h"
 
 static gboolean
 unit3(double v[3])
 {
-  double l = sqrt(dot3(v, v));
+  double l = sqrt(hdem_dot3(v, v));
   if (!(l > 0) || !isfinite(l)) return FALSE;
   for (int k = 0; k < 3; k++) v[k] /= l;
   return TRUE;
@@ -32,14 +21,14 @@ static gboolean
 screen_frame(const HdemScreen *s, double n[3], double u[3], double v[3], GError **error)
 {
   memcpy(n, s->normal, 3 * sizeof(double));
-  if (!finite3(n) || !unit3(n)) {
+  if (!hdem_finite3(n) || !unit3(n)) {
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                 "screen: the %s must be a finite non-zero vector",
                 s->shape == HDEM_SCREEN_CYLINDER ? "axis" : "normal");
     return FALSE;
   }
   memcpy(u, s->u, 3 * sizeof(double));
-  if (!finite3(u)) {
+  if (!hdem_finite3(u)) {
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "screen: u must be finite");
     return FALSE;
   }
@@ -50,9 +39,9 @@ screen_frame(const HdemScreen *s, double n[3], double u[3], double v[3], GError 
     if (fabs(n[2]) < fabs(n[k])) k = 2;
     u[k] = 1.0;
   }
-  double un = dot3(u, n);
+  double un = hdem_dot3(u, n);
   for (int k = 0; k < 3; k++) u[k] -= un * n[k];
-  if (!(sqrt(dot3(u, u)) > 1e-9 * sqrt(dot3(s->u, s->u))) || !unit3(u)) {
+  if (!(sqrt(hdem_dot3(u, u)) > 1e-9 * sqrt(hdem_dot3(s->u, s->u))) || !unit3(u)) {
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                 "screen: u must not be parallel to the %s",
                 s->shape == HDEM_SCREEN_CYLINDER ? "axis" : "normal");
@@ -232,7 +221,7 @@ hdem_walls_add_screen(HdemWalls *w, gint32 body, HdemScreen *s, GError **error)
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, __VA_ARGS__);                 \
     return FALSE;                                                                                  \
   }
-  CHECK(finite3(s->center), "screen: the centre must be finite");
+  CHECK(hdem_finite3(s->center), "screen: the centre must be finite");
   CHECK(s->opening > 0 && isfinite(s->opening), "screen: opening must be > 0, got %g m",
         s->opening);
   CHECK(s->wire_diameter > 0 && isfinite(s->wire_diameter),

@@ -1,0 +1,22 @@
+/* vec3.h — the few 3-vector helpers the core's geometry code shares. */
+#pragma once
+
+#include <math.h>
+
+static inline double
+hdem_dot3(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline double
+hdem_norm3(const double a[3])
+{
+  return sqrt(hdem_dot3(a, a));
+}
+
+static inline int
+hdem_finite3(const double a[3])
+{
+  return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
+}
