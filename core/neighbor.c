@@ -46,6 +46,11 @@ HdemRebuild
 hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const HdemWalls *w)
 {
   if (nb->builds == 0 || b->n != nb->n0) return HDEM_REBUILD_ALL;
+  /* a ball has moved at most skin/2 since the full build and xw is no older, so it
+   * is within skin of xw: the walls' test matters only when a body has moved */
+  double moved = 0.0; /* m: the largest body displacement since the ball-wall build */
+  for (guint k = 0; k < w->bodies->len; k++)
+    moved = MAX(moved, hdem_walls_body(w, (gint32)k)->moved);
   double max_ball = 0.0, max_wall = 0.0; /* since the full / the ball-wall build (m) */
   for (gint64 i = 0; i < b->n; i++) {
     double grown = MAX(0.0, b->radius[i] - nb->r0[i]);
@@ -53,17 +58,14 @@ hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const Hd
     double dy = b->x[i][1] - nb->x0[i][1];
     double dz = b->x[i][2] - nb->x0[i][2];
     max_ball = MAX(max_ball, sqrt(dx * dx + dy * dy + dz * dz) + grown);
+    if (moved == 0.0) continue;
     dx = b->x[i][0] - nb->xw[i][0];
     dy = b->x[i][1] - nb->xw[i][1];
     dz = b->x[i][2] - nb->xw[i][2];
     max_wall = MAX(max_wall, sqrt(dx * dx + dy * dy + dz * dz) + grown);
   }
   if (2.0 * max_ball > nb->skin) return HDEM_REBUILD_ALL;
-  for (guint k = 0; k < w->bodies->len; k++) {
-    const HdemWall *body = hdem_walls_body(w, (gint32)k);
-    if (max_wall + body->moved > nb->skin) return HDEM_REBUILD_WALLS;
-  }
-  return HDEM_REBUILD_NONE;
+  return max_wall + moved > nb->skin ? HDEM_REBUILD_WALLS : HDEM_REBUILD_NONE;
 }
 
 /* Finds entry (row, partner) in a list whose rows are sorted; -1 if absent. */
