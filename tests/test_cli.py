@@ -96,6 +96,14 @@ class Runs(unittest.TestCase):
         self.assertEqual(s["status"], "completed")
         self.assertEqual(s["machine"], "scene")
         self.assertEqual(s["balls"], 1)
+        # the phases split the loop time: each non-negative, together the loop time
+        phases = s["phase_times_s"]
+        self.assertEqual(set(phases), {"integrate", "neighbor", "forces", "machine", "outflow",
+                                       "output"})
+        self.assertTrue(all(v >= 0 for v in phases.values()), phases)
+        self.assertGreater(phases["forces"], 0)
+        self.assertAlmostEqual(sum(phases.values()), s["loop_time_s"],
+                               delta=1e-6 * s["loop_time_s"] + 1e-9)
         self.assertAlmostEqual(s["simulated_time_s"], 0.3, delta=2 * s["timestep_s"])
         for h in ("fz", "x0.x", "x0.y", "x0.z", "ek"):
             self.assertIn(h, s["histories"])
