@@ -58,9 +58,9 @@ hdem_batch_free(HdemBatchBuf *bb)
 
 /* Per-evaluation sums, kept in a fixed order. */
 typedef struct {
-  double energy;      /* J stored in contacts */
-  double bond_energy; /* J stored in bonds */
-  double dissipation; /* J dissipated this step */
+  double energy;        /* J stored in contacts */
+  double bond_energy;   /* J stored in bonds */
+  double dissipation;   /* J dissipated this step */
   double bond_released; /* J the bonds that broke this step held (their `dissipation`) */
   gint64 contacts;
   gint64 pair_contacts; /* the ball-ball part of contacts */
@@ -505,7 +505,8 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
 
 /* Entries per unit of work. Fixed, so that every partial sum covers the same
  * entries whatever the number of threads, and the totals are bit-identical. */
-#define CHUNK 2048
+#define CHUNK      2048
+#define WALL_CHUNK 512 /* wall lists are short: smaller chunks, so that they split too */
 
 typedef void (*PhaseFn)(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums,
                         const Pass *pass);
@@ -529,16 +530,16 @@ sums_merge(ForceSums *total, const ForceSums *part)
   }
 }
 
-/* Splits a list into chunks of whole rows of about CHUNK entries each:
+/* Splits a list into chunks of whole rows of about `size` entries each:
  * bounds[c] .. bounds[c+1] are the rows of chunk c. */
 static GArray *
-row_chunks(const HdemPairList *L, GArray *bounds)
+row_chunks(const HdemPairList *L, gint64 size, GArray *bounds)
 {
   g_array_set_size(bounds, 0);
   gint64 r = 0;
   g_array_append_val(bounds, r);
   for (gint64 row = 1; row <= L->n_rows; row++)
-    if (row == L->n_rows || L->start[row] - L->start[r] >= CHUNK) {
+    if (row == L->n_rows || L->start[row] - L->start[r] >= size) {
       g_array_append_val(bounds, row);
       r = row;
     }
@@ -556,7 +557,11 @@ entry_chunks(gint64 n, GArray *bounds)
 }
 
 /* Runs a phase over the chunks in `bounds` on the threads; the stiffness
- * pass adds into per-ball arrays and stays on one thread. */
+ * pass adds into per-ball arrays and stays on one thread. Each thread takes
+ * one contiguous run of chunks, so it works on the same balls from step to
+ * step, in its own cache: measured 1.5-1.9x from 1 to 2 threads at 10k balls
+ * against 1.2-1.4x with dynamic scheduling of single chunks
+ * (docs/performance.md). */
 static void
 run_phase(HdemSim *sim, PhaseFn fn, const GArray *bounds, ForceSums *total, const Pass *pass)
 {
@@ -575,8 +580,12 @@ run_phase(HdemSim *sim, PhaseFn fn, const GArray *bounds, ForceSums *total, cons
 #pragma omp parallel num_threads(sim->threads)
   {
     int tid = hdem_thread_id();
-#pragma omp for schedule(dynamic, 1)
-    for (gint64 c = 0; c < chunks; c++) fn(sim, b[c], b[c + 1], tid, &part[c], pass);
+#pragma omp for schedule(static)
+    for (gint64 c = 0; c < chunks; c++) {
+      ForceSums local = {0}; /* on the stack: no cache line shared with another thread */
+      fn(sim, b[c], b[c + 1], tid, &local, pass);
+      part[c] = local;
+    }
   }
   for (gint64 c = 0; c < chunks; c++) sums_merge(total, &part[c]);
   g_free(part);
@@ -691,8 +700,8 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
-  row_chunks(&sim->nb.pairs, sim->chunks_pairs);
-  row_chunks(&sim->nb.walls, sim->chunks_walls);
+  row_chunks(&sim->nb.pairs, CHUNK, sim->chunks_pairs);
+  row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
   entry_chunks(sim->bonds.n, sim->chunks_bonds);
   pack_balls(sim);
 
@@ -780,8 +789,9 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  run_phase(sim, pairs_phase, row_chunks(&sim->nb.pairs, sim->chunks_pairs), &sums, &pass);
-  run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, sim->chunks_walls), &sums, &pass);
+  run_phase(sim, pairs_phase, row_chunks(&sim->nb.pairs, CHUNK, sim->chunks_pairs), &sums, &pass);
+  run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls), &sums,
+            &pass);
   run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {
