@@ -10,6 +10,7 @@ G_DEFINE_QUARK(hdem - config - error - quark, hdem_config_error)
 #define CONFIG_MAX_NODES   1000000 /* after alias expansion: refuses "billion laughs" */
 #define CONFIG_MAX_DEPTH   64      /* nested sequences and maps */
 #define CONFIG_MAX_MEMBERS 10000   /* sweep members */
+#define CONFIG_MAX_SCALAR  4096    /* bytes of one value or key: names, units, paths */
 #define CONFIG_SET_FILE    "<--set>"
 
 /* ---------------------------------------------------------------------- */
@@ -388,6 +389,13 @@ config_event(ConfigLoader *ld, const yaml_event_t *ev, GError **error)
       return TRUE;
     case YAML_SCALAR_EVENT: {
       const char *text = (const char *)ev->data.scalar.value;
+      if (ev->data.scalar.length > CONFIG_MAX_SCALAR) {
+        config_error_at(error, HDEM_CONFIG_ERROR_INVALID, ld->file, line, col, NULL,
+                        "a value of %zu characters; values and keys are at most %d (a name, "
+                        "a number with its unit or a path)",
+                        ev->data.scalar.length, CONFIG_MAX_SCALAR);
+        return FALSE;
+      }
       gboolean plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
       gboolean is_key = FALSE;
       if (ld->frames->len > 0) {
@@ -490,8 +498,12 @@ config_syntax_error(ConfigLoader *ld, const yaml_parser_t *parser, GError **erro
   const char *problem = parser->problem != NULL ? parser->problem : "invalid YAML";
   if (parser->error == YAML_READER_ERROR) {
     config_offset_position(ld, parser->problem_offset, &line, &col);
-    config_error_at(error, HDEM_CONFIG_ERROR_SYNTAX, ld->file, line, col, NULL,
-                    "YAML syntax: %s (byte 0x%02x)", problem, (unsigned)parser->problem_value);
+    if (parser->problem_value >= 0 && parser->problem_value <= 0xff)
+      config_error_at(error, HDEM_CONFIG_ERROR_SYNTAX, ld->file, line, col, NULL,
+                      "YAML syntax: %s (byte 0x%02x)", problem, (unsigned)parser->problem_value);
+    else
+      config_error_at(error, HDEM_CONFIG_ERROR_SYNTAX, ld->file, line, col, NULL, "YAML syntax: %s",
+                      problem);
     return;
   }
   line = config_line(ld, parser->problem_mark);

@@ -393,7 +393,14 @@ hdem_experiment_plugin_dirs(const HdemNode *root, const char *path, GError **err
         ok = FALSE;
         break;
       }
-      g_ptr_array_add(dirs, g_canonicalize_filename(item->text, base));
+      char *abs = g_canonicalize_filename(item->text, base);
+      g_ptr_array_add(dirs, abs);
+      if (!g_file_test(abs, G_FILE_TEST_IS_DIR)) {
+        hdem_node_set_error(error, item,
+                            "no directory '%s'%s; give the folder that holds the plugin .so files",
+                            abs, g_file_test(abs, G_FILE_TEST_EXISTS) ? " (that is a file)" : "");
+        ok = FALSE;
+      }
     }
   }
   g_free(base);

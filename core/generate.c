@@ -3,6 +3,7 @@
  * of particle templates as balls, clumps or bonded clusters. */
 #include "sim.h"
 
+#include "budget.h"
 #include "cluster.h"
 #include "geometry.h"
 #include "templates.h"
@@ -168,6 +169,7 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
                 "generate: %" G_GINT64_FORMAT " balls is more than this build places (1e8)", count);
     return FALSE;
   }
+  if (!hdem_budget_balls((double)(sim->balls.n + count), "generate", error)) return FALSE;
   double solid = count * ball_volume / volume / (factor * factor * factor);
   gint64 attempts = g->max_attempts > 0 ? g->max_attempts : 2000;
   const char *label = HDEM_STRUCT_HAS(g, HdemGenerate, particle_class) ? g->particle_class : NULL;
@@ -338,6 +340,10 @@ hdem_place(HdemSim *sim, HdemPlace *p, GError **error)
   if (count <= 0 || count > 10000000) {
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                 "place: %" G_GINT64_FORMAT " copies (give count >= 1 or a positive mass)", count);
+    hdem_shape_clear(&shape);
+    return FALSE;
+  }
+  if (!hdem_budget_balls((double)sim->balls.n + (double)count * (double)shape.n, "place", error)) {
     hdem_shape_clear(&shape);
     return FALSE;
   }

@@ -8,6 +8,7 @@ core_sources = files(
   'describe.c',
   'experiment.c',
   'forces.c',
+  'budget.c',
   'generate.c',
   'geometry.c',
   'host.c',

@@ -23,7 +23,8 @@ BASE = os.path.join(CONFIGS, "base.yaml")
 
 
 def hempdem(*args, cwd=None):
-    return subprocess.run([HEMPDEM, *args], capture_output=True, text=True, cwd=cwd, timeout=600)
+    return subprocess.run([HEMPDEM, *args], capture_output=True, text=True, errors="replace", cwd=cwd,
+                          timeout=600)
 
 
 class BadConfigs(unittest.TestCase):
@@ -32,10 +33,10 @@ class BadConfigs(unittest.TestCase):
     def test_corpus(self):
         bad = os.path.join(CONFIGS, "bad")
         files = sorted(f for f in os.listdir(bad) if f.endswith(".yaml"))
-        self.assertGreaterEqual(len(files), 20)
+        self.assertGreaterEqual(len(files), 40)
         for name in files:
             path = os.path.join(bad, name)
-            with open(path) as f:
+            with open(path, errors="replace") as f:  # some are not UTF-8 on purpose
                 head = f.read().splitlines()[:2]
             expect = head[0].split("# expect:", 1)[1].strip()
             at = head[1].split("# at:", 1)[1].strip()

@@ -1,0 +1,3 @@
+# expect: an experiment file is a map
+# at: 1:1
+# nothing here

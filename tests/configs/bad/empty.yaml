@@ -1,0 +1,2 @@
+# expect: an experiment file is a map
+# at: 1:1
