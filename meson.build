@@ -26,6 +26,7 @@ add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-in
 glib = dependency('glib-2.0', version : '>= 2.66')
 yaml = dependency('yaml-0.1')
 hdf5 = dependency('hdf5', language : 'c')
+cairo = dependency('cairo') # hempdem plot / render
 dl = cc.find_library('dl', required : false)
 m = cc.find_library('m', required : false)
 openmp = dependency('openmp', required : get_option('openmp'))
@@ -66,13 +67,21 @@ foreach name : machine_names
 endforeach
 
 subdir('core')
-hempdem_exe = executable('hempdem', 'core/cli/main.c', dependencies : core_dep, install : true)
+hempdem_exe = executable('hempdem', 'core/cli/main.c', 'core/cli/h5read.c', 'core/cli/draw.c',
+  'core/cli/optionhelp.c', 'core/cli/plot.c', 'core/cli/render.c',
+  'core/cli/snapshot.c', 'core/cli/colorby.c',
+  dependencies : [core_dep, cairo], install : true)
 subdir('contact_models')
 subdir('machines')
 subdir('tests')
+subdir('docs') # hempdem.1, the config-reference target
 
 pkg = import('pkgconfig')
 pkg.generate(name : 'hempdem-plugin',
   description : 'hempdem plugin ABI (header only)',
   subdirs : 'hempdem',
-  variables : ['plugindir=${libdir}/hempdem/plugins', 'abi_major=@0@'.format(abi_major)])
+  # plugindir: where the installed hempdem looks last (plugins/template installs there);
+  # hempdem: the installed executable, for a plugin project's tests
+  variables : ['plugindir=${libdir}/hempdem/plugins', 'abi_major=@0@'.format(abi_major),
+               'abi_minor=@0@'.format(abi_minor), 'bindir=${prefix}/' + get_option('bindir'),
+               'hempdem=${bindir}/hempdem'])

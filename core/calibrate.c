@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "schema.h"
 #include "units.h"
 
 /* "1e14 Pa/m" -> 1e14, "0.88 mm" -> 8.8e-4: a quantity in SI whatever its unit. */
@@ -399,4 +400,26 @@ hdem_calibration_run(const HdemCalibration *cal, HdemTrialFn fn, void *data, Hde
   g_array_free(s.trials, TRUE);
   g_free(message);
   return ok && converged;
+}
+
+/* For the config reference (schema.h). `calibrate:` is taken out of the file
+ * before the top level is read, so its top-level row is here. */
+const HdemSchemaSection *
+hdem_calibration_schema(void)
+{
+  static const HdemParam top_key[] = {
+      {"calibrate", HDEM_PARAM_NODE, 0, NULL, HDEM_OPTIONAL, 0, 0, 0,
+       "find one parameter's value that reproduces a measured result (see calibrate)"},
+      {NULL}};
+  static const HdemSchemaSection list[] = {
+      {"(top level)", NULL, top_key}, /* merged into the top-level table */
+      {"calibrate",
+       "One target `value`: false position (Illinois) on a bracketed, monotone response; "
+       "`values` across a sweep: golden section on the relative squared error. The exit "
+       "status is 0 only when the search converged.",
+       cal_table},
+      {"calibrate.target", "Give `value` (no sweep) or `values` (one per sweep member).",
+       target_table},
+      {NULL}};
+  return list;
 }

@@ -6,6 +6,7 @@
 
 #include "host.h"
 #include "sampler.h"
+#include "schema.h"
 #include "units.h"
 
 #define REQ NULL
@@ -91,6 +92,7 @@ typedef struct {
   const char *dir;
   double history_every;
   double snapshot_every;
+  int vtk, xdmf;
 } Output;
 #define U(f) offsetof(Output, f)
 static const HdemParam output_table[] = {
@@ -100,6 +102,10 @@ static const HdemParam output_table[] = {
      "history sampling interval: steps (bare integer) or a time"},
     {"snapshot_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(snapshot_every), NULL, OPT, 0, 0, 0,
      "particle snapshot interval: steps or a time (default: none)"},
+    {"vtk", HDEM_PARAM_BOOL, U(vtk), NULL, "false", 0, 0, 0,
+     "also write each snapshot as ParaView files: vtk/*.vtp and particles/bonds/walls.pvd"},
+    {"xdmf", HDEM_PARAM_BOOL, U(xdmf), NULL, "true", 0, 0, 0,
+     "keep results.xdmf (ParaView's view of the snapshots in results.h5) up to date"},
     {NULL}};
 
 typedef struct {
@@ -332,6 +338,8 @@ setup_output(HdemSim *sim, const HdemNode *node, GError **error)
   sim->output.dir = o.dir ? g_strdup(o.dir) : g_strdup_printf("out/%s", sim->name);
   sim->output.history_every = o.history_every;
   sim->output.snapshot_every = o.snapshot_every;
+  sim->output.vtk = o.vtk;
+  sim->output.xdmf = o.xdmf;
   hdem_params_clear(output_table, &o);
   return TRUE;
 }
@@ -507,4 +515,44 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     return NULL;
   }
   return sim;
+}
+
+/* The tables above for the config reference (schema.h): a new key goes into
+ * its table, a new section here. */
+const HdemSchemaSection *
+hdem_experiment_schema(void)
+{
+  static HdemSchemaSection list[12];
+  if (!list[0].path) {
+    const HdemSchemaSection s[] = {
+        {"(top level)",
+         "An experiment file is one YAML map. Unknown keys are errors everywhere (with \"did "
+         "you mean\" for near misses).",
+         top_table},
+        {"materials.NAME",
+         "`materials:` maps a material name to its microproperties; every key is an optional "
+         "quantity. The host knows the keys below; each contact model adds its own (listed "
+         "with the models) and reads the ones it needs.",
+         hdem_material_host_keys()},
+        {"contacts[i]",
+         "For each pair of materials that touch, the first entry whose `between` matches (in "
+         "either order) decides the contact model; ball-wall contacts use the wall's material.",
+         contact_table},
+        {"bonds.NAME", "A named bond type that machines install (`model:` a bond model).",
+         bond_table},
+        {"solver", NULL, solver_table},
+        {"solver.damping", NULL, damping_table},
+        {"machine", NULL, machine_table},
+        {"output", NULL, output_table},
+        {"sweep",
+         "`sweep:` maps a dotted path (`machine.params.normal_stress`, `contacts[0].params.kn`; "
+         "several comma-separated paths vary together) to a list of values, each a YAML value "
+         "as the path would take. One member runs per combination, the first path varying "
+         "slowest.",
+         NULL},
+        {NULL}};
+    G_STATIC_ASSERT(G_N_ELEMENTS(s) <= G_N_ELEMENTS(list));
+    memcpy(list, s, sizeof s);
+  }
+  return list;
 }

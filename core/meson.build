@@ -32,9 +32,11 @@ core_sources = files(
   'templates.c',
   'threads.c',
   'units.c',
+  'vtk.c',
   'wallindex.c',
   'walls.c',
   'wallspec.c',
+  'xdmf.c',
 )
 
 registry_c_args = [

@@ -8,6 +8,7 @@
 #include "params.h"
 #include "region.h"
 #include "results.h"
+#include "schema.h"
 #include "sim.h"
 #include "vec3.h"
 
@@ -659,4 +660,19 @@ hdem_outflow_step(HdemSim *sim, GError **error)
   g_array_free(p.stack, TRUE);
   g_array_free(seeds, TRUE);
   return TRUE;
+}
+
+/* For the config reference (schema.h). */
+const HdemSchemaSection *
+hdem_outlets_schema(void)
+{
+  static const HdemSchemaSection list[] = {
+      {"outlets[i] (type: plane)",
+       "A piece (free ball, clump, bonded cluster) whose centre of mass crosses an outlet is "
+       "recorded in `/outflow/records` and removed; histories `outflow.<name>.mass`, "
+       "`.count`, `.class.<label>.mass`.",
+       plane_table},
+      {"outlets[i] (type: region)", NULL, region_table},
+      {NULL}};
+  return list;
 }

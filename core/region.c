@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "schema.h"
 #include "vec3.h"
 
 typedef struct {
@@ -71,4 +72,16 @@ hdem_region_from_node(const HdemNode *node, HdemRegion *out, GError **error)
   out->radius = r.radius;
   out->height = r.height;
   return TRUE;
+}
+
+/* For the config reference (schema.h). */
+const HdemSchemaSection *
+hdem_region_schema(void)
+{
+  static const HdemSchemaSection list[] = {
+      {"region (type: box)",
+       "A region, wherever one is asked for (fills, particle placement, outlets).", box_table},
+      {"region (type: cylinder)", NULL, cylinder_table},
+      {NULL}};
+  return list;
 }

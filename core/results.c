@@ -443,9 +443,12 @@ hdem_results_snapshot(HdemResults *res, int index, double time, const HdemSnapsh
       {"radius", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, FALSE, data->radius},
       {"material", H5T_NATIVE_INT32, H5T_STD_I32LE, FALSE, data->material},
       {"cluster", H5T_NATIVE_INT64, H5T_STD_I64LE, FALSE, data->cluster},
+      {"fragment", H5T_NATIVE_INT64, H5T_STD_I64LE, FALSE, data->fragment},
   };
+  /* fragment is optional: written only when given */
+  gsize n_cols = G_N_ELEMENTS(cols) - (data->fragment == NULL ? 1 : 0);
   return write_indexed_group(res, res->snapshots, "snapshot", "/snapshots", index, time, data->n,
-                             cols, G_N_ELEMENTS(cols), error);
+                             cols, n_cols, error);
 }
 
 gboolean
@@ -465,19 +468,20 @@ hdem_results_bonds(HdemResults *res, int index, double time, const HdemBondData 
                              G_N_ELEMENTS(cols), error);
 }
 
-gboolean
-hdem_results_walls(HdemResults *res, const char *name, const HdemWallData *data, GError **error)
+/* `parent`/<name> (parent_name its path) with the primitives' datasets. */
+static gboolean
+write_walls(HdemResults *res, hid_t parent, const char *parent_name, const char *name,
+            const HdemWallData *data, GError **error)
 {
-  g_return_val_if_fail(res != NULL, FALSE);
   g_return_val_if_fail(name != NULL, FALSE);
   g_return_val_if_fail(data != NULL, FALSE);
   g_return_val_if_fail(data->count == 0 || (data->type && data->p && data->n && data->u &&
                                             data->q && data->a && data->b && data->side),
                        FALSE);
   if (!check_link_name(res, "walls", name, error) ||
-      !check_absent(res, res->walls, "walls", name, error))
+      !check_absent(res, parent, "walls", name, error))
     return FALSE;
-  char *full = g_strdup_printf("/walls/%s", name);
+  char *full = g_strdup_printf("%s/%s", parent_name, name);
   const Column cols[] = {
       {"type", H5T_NATIVE_INT32, H5T_STD_I32LE, FALSE, data->type},
       {"p", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, TRUE, data->p},
@@ -489,16 +493,50 @@ hdem_results_walls(HdemResults *res, const char *name, const HdemWallData *data,
       {"side", H5T_NATIVE_INT32, H5T_STD_I32LE, FALSE, data->side},
   };
   gboolean ok = FALSE;
-  hid_t group = create_group(res, res->walls, name, full, error);
+  hid_t group = create_group(res, parent, name, full, error);
   if (group >= 0) {
     ok = TRUE;
     for (gsize k = 0; ok && k < G_N_ELEMENTS(cols); k++)
       ok = write_dataset(res, group, full, cols[k].name, cols[k].mem_type, cols[k].file_type,
                          cols[k].vec3, data->count, cols[k].data, error);
     H5Gclose(group);
-    if (!ok) H5Ldelete(res->walls, name, H5P_DEFAULT);
+    if (!ok) H5Ldelete(parent, name, H5P_DEFAULT);
   }
   g_free(full);
+  return ok;
+}
+
+gboolean
+hdem_results_walls(HdemResults *res, const char *name, const HdemWallData *data, GError **error)
+{
+  g_return_val_if_fail(res != NULL, FALSE);
+  return write_walls(res, res->walls, "/walls", name, data, error);
+}
+
+gboolean
+hdem_results_snapshot_walls(HdemResults *res, int index, const char *name, const HdemWallData *data,
+                            GError **error)
+{
+  g_return_val_if_fail(res != NULL, FALSE);
+  g_return_val_if_fail(index >= 0, FALSE);
+  char snap[32], full[64];
+  g_snprintf(snap, sizeof snap, "%06d", index);
+  g_snprintf(full, sizeof full, "/snapshots/%s/walls", snap);
+  hid_t group = H5Gopen2(res->snapshots, snap, H5P_DEFAULT);
+  if (group < 0) {
+    set_hdf5_error(error, res->path, "cannot open group /snapshots/%s", snap);
+    return FALSE;
+  }
+  hid_t walls = H5Lexists(group, "walls", H5P_DEFAULT) > 0
+                    ? H5Gopen2(group, "walls", H5P_DEFAULT)
+                    : create_group(res, group, "walls", full, error);
+  H5Gclose(group);
+  if (walls < 0) {
+    if (error && !*error) set_hdf5_error(error, res->path, "cannot open group %s", full);
+    return FALSE;
+  }
+  gboolean ok = write_walls(res, walls, full, name, data, error);
+  H5Gclose(walls);
   return ok;
 }
 

@@ -4,7 +4,8 @@
  *                              chunked and extendible: appended during the run
  *   /snapshots/<6 digits>/     id int64 (N), position/velocity/angular_velocity
  *                              float64 (N, 3), radius float64 (N), material int32 (N),
- *                              cluster int64 (N); attribute `time` (s)
+ *                              cluster int64 (N), fragment int64 (N, when given);
+ *                              attribute `time` (s); walls/<name>/ as /walls/<name>/
  *   /bonds/<6 digits>/         i, j int64 ids (M), state int32 (M) (0 intact, k > 0
  *                              broken in mode k), attribute `time`
  *   /walls/<name>/             primitives: type int32, p/n/u/q float64 (K, 3), a/b/side
@@ -65,6 +66,7 @@ typedef struct {
   const double *radius;                /* m */
   const int32_t *material;
   const int64_t *cluster;
+  const int64_t *fragment; /* piece over intact bonds, -1 free; NULL: no dataset */
 } HdemSnapshotData;
 
 /* Writes /snapshots/<index, 6 digits>. */
@@ -88,6 +90,10 @@ typedef struct {
 } HdemWallData;
 gboolean hdem_results_walls(HdemResults *res, const char *name, const HdemWallData *data,
                             GError **error);
+/* The same datasets as /snapshots/<index, 6 digits>/walls/<name>/ (the pose at
+ * that snapshot); the snapshot must have been written. */
+gboolean hdem_results_snapshot_walls(HdemResults *res, int index, const char *name,
+                                     const HdemWallData *data, GError **error);
 
 /* /summary attributes: value and `<name>.unit` (`unit` required; a name ending
  * in ".unit" is refused). */

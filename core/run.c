@@ -17,6 +17,8 @@
 #include "summary.h"
 #include "sweep.h"
 #include "threads.h"
+#include "vtk.h"
+#include "xdmf.h"
 
 HdemRegistry *
 hdem_registry_for(const HdemNode *root, const char *path, const char *plugin_path, GError **error)
@@ -205,6 +207,19 @@ write_summary(HdemSim *sim, const char *dir, const char *status, const char *err
   return ok;
 }
 
+/* Snapshot `index` of the current state: results.h5 (flushed for the
+ * .xdmf that refers to it), results.xdmf and the VTK files when enabled. */
+static gboolean
+snapshot_write(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf, int index,
+               GError **error)
+{
+  if (!hdem_snapshot_write(sim, res, index, error)) return FALSE;
+  if (xdmf && !(hdem_results_flush(res, error) &&
+                hdem_xdmf_add(xdmf, index, sim->time, (gsize)sim->balls.n, error)))
+    return FALSE;
+  return vtk == NULL || hdem_vtk_write(vtk, sim, index, error);
+}
+
 /* Runs one set-up simulation in `dir`; returns "completed" or "failed". */
 static const char *
 run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
@@ -224,6 +239,9 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     ok = hdem_results_write_config(res, yaml, &e) && hdem_walls_write(sim, res, &e);
     g_free(yaml);
   }
+  HdemVtk *vtk = NULL;
+  HdemXdmf *xdmf = sim->output.xdmf ? hdem_xdmf_new(dir, "results.h5") : NULL;
+  if (ok && sim->output.vtk) ok = (vtk = hdem_vtk_new(dir, &e)) != NULL;
   Schedule hist = {sim->output.history_every, 0.0};
   Schedule snap = {sim->output.snapshot_every, 0.0};
   int snapshots = 0;
@@ -235,7 +253,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     sampled_at = 0;
   }
   if (ok && schedule_due(&snap, 0, 0.0, sim->dt)) {
-    ok = hdem_snapshot_write(sim, res, snapshots++, &e);
+    ok = snapshot_write(sim, res, vtk, xdmf, snapshots++, &e);
     snapshot_at = 0;
   }
   gint64 loop_start = g_get_monotonic_time();
@@ -247,7 +265,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
       sampled_at = sim->step;
     }
     if (ok && schedule_due(&snap, sim->step, sim->time, sim->dt)) {
-      ok = hdem_snapshot_write(sim, res, snapshots++, &e);
+      ok = snapshot_write(sim, res, vtk, xdmf, snapshots++, &e);
       snapshot_at = sim->step;
     }
     gint64 now = g_get_monotonic_time();
@@ -280,9 +298,9 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   /* whatever happened, keep what was measured */
   GError *fe = NULL;
   if (res) {
-    gboolean flushed =
-        hdem_histories_flush(sim, res, &fe) &&
-        (!run_ok || snapshot_at == sim->step || hdem_snapshot_write(sim, res, snapshots++, &fe));
+    gboolean flushed = hdem_histories_flush(sim, res, &fe) &&
+                       (!run_ok || snapshot_at == sim->step ||
+                        snapshot_write(sim, res, vtk, xdmf, snapshots++, &fe));
     flushed = flushed && hdem_breakage_write(sim, res, &fe);
     flushed = flushed && hdem_outflow_write(sim, res, &fe);
     for (guint k = 0; flushed && k < sim->results->len; k++) {
@@ -293,6 +311,8 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     g_clear_error(&fe);
     hdem_results_close(res);
   }
+  hdem_vtk_free(vtk);
+  hdem_xdmf_free(xdmf);
   const char *status = e ? "failed" : "completed";
   double wall = (g_get_monotonic_time() - start) / 1e6;
   if (g_file_test(dir, G_FILE_TEST_IS_DIR) &&

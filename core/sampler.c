@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "schema.h"
+
 static HdemHistory *
 series_new(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select, int component)
 {
@@ -202,10 +204,14 @@ hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error)
   return hdem_results_flush(res, error);
 }
 
+static gboolean walls_write(HdemSim *sim, HdemResults *res, int index, GError **error);
+
 gboolean
 hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error)
 {
   const HdemBalls *B = &sim->balls;
+  gint64 *frag = g_new(gint64, MAX(B->n, 1));
+  hdem_bonds_fragments(&sim->bonds, B->n, B->cluster, frag);
   HdemSnapshotData d = {(gsize)B->n,
                         B->id,
                         (const double(*)[3])B->x,
@@ -213,8 +219,11 @@ hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error)
                         (const double(*)[3])B->w,
                         B->radius,
                         B->material,
-                        B->cluster};
-  if (!hdem_results_snapshot(res, index, sim->time, &d, error)) return FALSE;
+                        B->cluster,
+                        (const int64_t *)frag};
+  gboolean written = hdem_results_snapshot(res, index, sim->time, &d, error);
+  g_free(frag);
+  if (!written || !walls_write(sim, res, index, error)) return FALSE;
   if (sim->bonds.installed == 0) return TRUE;
   /* every bond installed so far: intact (0) or broken in mode k */
   const HdemBonds *Bd = &sim->bonds;
@@ -287,6 +296,14 @@ hdem_breakage_write(HdemSim *sim, HdemResults *res, GError **error)
 gboolean
 hdem_walls_write(HdemSim *sim, HdemResults *res, GError **error)
 {
+  return walls_write(sim, res, -1, error);
+}
+
+/* Every body's primitives at the current pose: /walls/<name> (index < 0)
+ * or /snapshots/<index>/walls/<name>. */
+static gboolean
+walls_write(HdemSim *sim, HdemResults *res, int index, GError **error)
+{
   const HdemWalls *W = &sim->walls;
   for (guint b = 0; b < W->bodies->len; b++) {
     const HdemWall *body = hdem_walls_body(W, (gint32)b);
@@ -317,9 +334,23 @@ hdem_walls_write(HdemSim *sim, HdemResults *res, GError **error)
                       a,
                       bb,
                       side};
-    gboolean ok = hdem_results_walls(res, body->name, &d, error);
+    gboolean ok = index < 0 ? hdem_results_walls(res, body->name, &d, error)
+                            : hdem_results_snapshot_walls(res, index, body->name, &d, error);
     g_free(type), g_free(side), g_free(p), g_free(nn), g_free(u), g_free(q), g_free(a), g_free(bb);
     if (!ok) return FALSE;
   }
   return TRUE;
+}
+
+/* For the config reference (schema.h). */
+const HdemSchemaSection *
+hdem_histories_schema(void)
+{
+  static const HdemSchemaSection list[] = {
+      {"histories[i]",
+       "Each entry records one quantity as `/histories/<name>` in results.h5, sampled every "
+       "`output.history_every`. The quantities are listed below.",
+       entry_table},
+      {NULL}};
+  return list;
 }

@@ -19,7 +19,8 @@ gboolean hdem_histories_sample(HdemSim *sim, GError **error);
 /* Writes the samples not yet in the file (creating the datasets first). */
 gboolean hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error);
 
-/* Writes /snapshots/<index> (and /bonds/<index>) of the current state. */
+/* Writes /snapshots/<index> (with `fragment` and the walls' pose in walls/<name>)
+ * and /bonds/<index> of the current state. */
 gboolean hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error);
 
 /* Writes /bonds/breaks (every break: time, ids, mode, history at failure)

@@ -109,6 +109,8 @@ typedef struct {
   char *dir;             /* output directory */
   double history_every;  /* sampling interval of histories */
   double snapshot_every; /* interval of particle snapshots */
+  gboolean vtk;          /* also VTK XML files (vtk.h) at each snapshot */
+  gboolean xdmf;         /* keep results.xdmf (xdmf.h) up to date */
 } HdemOutputSettings;
 
 struct HdemSim {
@@ -191,9 +193,9 @@ struct HdemSim {
   gint64 *remap;                /* old -> new ball index since the last rebuild, or NULL */
   gint64 next_cluster;
   GArray *growths;
-      /* HdemGrowth still in progress */ /* cluster id given to the next cluster or clump */
-  gint64 sort_every; /* reorder balls in space every this many rebuilds, 0 never */
-  gboolean dt_stale; /* the automatic time step must be re-estimated */
+  /* HdemGrowth still in progress */ /* cluster id given to the next cluster or clump */
+  gint64 sort_every;                 /* reorder balls in space every this many rebuilds, 0 never */
+  gboolean dt_stale;                 /* the automatic time step must be re-estimated */
 
   /* leaving the domain (outflow.c) */
   GArray *outlets;         /* HdemOutletState, in the order declared */
@@ -205,8 +207,8 @@ struct HdemSim {
   guint32 outflow_stamp;   /* stamp of the current outflow search */
 
   HdemOutputSettings output;
-  double loop_time; /* wall-clock seconds spent in the step loop */
-  struct {          /* wall-clock seconds of the steps, by phase (summary.json phase_times_s) */
+  double loop_time;   /* wall-clock seconds spent in the step loop */
+  struct {            /* wall-clock seconds of the steps, by phase (summary.json phase_times_s) */
     double integrate; /* kicks, drift, wall motion */
     double neighbor;  /* rebuild checks and rebuilds of the neighbour lists */
     double forces;    /* contact, bond and wall forces, without the neighbour part */

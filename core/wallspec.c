@@ -6,6 +6,7 @@
 
 #include "params.h"
 #include "screen.h"
+#include "schema.h"
 #include "units.h"
 
 typedef struct {
@@ -545,4 +546,28 @@ hdem_walls_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
     if (!wall_entry(sim, item, k, &last_name, error)) return FALSE;
   }
   return TRUE;
+}
+
+/* For the config reference (schema.h). */
+const HdemSchemaSection *
+hdem_walls_schema(void)
+{
+  static const HdemSchemaSection list[] = {
+      {"walls[i] (type: plane)",
+       "Walls wherever a machine takes them from YAML (the scene's `walls:`). Consecutive "
+       "entries with the same `name` form one rigid body.",
+       plane_table},
+      {"walls[i] (type: rectangle)", NULL, rectangle_table},
+      {"walls[i] (type: disc)", NULL, disc_table},
+      {"walls[i] (type: cylinder)", NULL, cylinder_table},
+      {"walls[i] (type: segment)", NULL, segment_table},
+      {"walls[i] (type: screen, shape: flat)", NULL, flat_screen_table},
+      {"walls[i] (type: screen, shape: cylinder)", NULL, cylinder_screen_table},
+      {"walls[i].motion", "A prescribed rigid motion, integrated in closed form.", motion_table},
+      {"walls[i].motion.rotate", NULL, rotate_table},
+      {"walls[i].motion.translate", NULL, translate_table},
+      {"walls[i].motion.translate.x[j] (also y, z)", "One cosine term; the terms of an axis add.",
+       term_table},
+      {NULL}};
+  return list;
 }

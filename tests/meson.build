@@ -45,3 +45,26 @@ endforeach
 python3 = find_program('/usr/bin/python3', 'python3')
 test('cli', python3, args : [files('test_cli.py'), hempdem_exe, test_plugin_dir],
   depends : [hempdem_exe, test_plugin], timeout : 600, suite : 'cli')
+test('plot', python3, args : [files('test_plot.py'), hempdem_exe],
+  depends : hempdem_exe, timeout : 120, suite : 'cli')
+test('vtk', python3, args : [files('test_vtk.py'), hempdem_exe, test_plugin_dir],
+  depends : [hempdem_exe, test_plugin], timeout : 120, suite : 'cli')
+
+# docs/config-reference.md is what `hempdem describe --all --markdown` prints
+# (regenerate: ninja -C BUILD config-reference), and each of its core sections
+# lists exactly the keys the parser accepts
+plugin_class_names = ','.join(contact_model_names + machine_names)
+reference_md = files('../docs/config-reference.md')
+test('config-reference', python3,
+  args : [files('../tools/config-reference.py'), '--check', '--expect', plugin_class_names,
+          hempdem_exe, reference_md],
+  depends : [hempdem_exe], suite : 'docs')
+test('reference-keys', python3, args : [files('test_reference.py'), hempdem_exe, reference_md],
+  depends : [hempdem_exe], timeout : 300, suite : 'docs')
+
+# the plugin SDK: stage `meson install`, build plugins/template against it, run its plugins
+meson_prog = find_program('meson')
+test('plugin-sdk', python3,
+  args : [files('test_plugin_sdk.py'), meson.project_build_root(), meson.project_source_root(),
+          meson_prog.full_path()],
+  depends : [hempdem_exe], timeout : 300, suite : 'cli')

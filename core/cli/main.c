@@ -3,64 +3,125 @@
 #include <string.h>
 
 #include "describe.h"
+#include "help.h"
 #include "host.h"
+#include "optionhelp.h"
+#include "plot.h"
+#include "render.h"
 #include "run.h"
 #include "threads.h"
 
+/* The help texts. `hempdem --help` is usage_text; each command's --help is
+ * GLib's option listing with its summary and help_footer. tools/gen-manpage.py
+ * turns all of them into hempdem.1 at build time, so a new command needs one
+ * line under "Commands:" here (and its own --help). */
 static const char *usage_text =
-    "Usage: hempdem COMMAND [OPTION...]\n"
-    "\n"
-    "Discrete element simulations of hemp processing, from YAML experiment files.\n"
+    "Usage: hempdem COMMAND [OPTION]... [ARGUMENT]...\n"
+    "  or:  hempdem --help | --version\n"
+    "Simulate hemp in laboratory tests and processing machines with the discrete\n"
+    "element method: contact models and machines are plugins, an experiment is a\n"
+    "YAML file, results go to HDF5 and JSON.\n"
     "\n"
     "Commands:\n"
-    "  run CONFIG.yaml     run the experiment (or each member of its sweep)\n"
+    "  run CONFIG.yaml     run the experiment, its sweep or its calibration\n"
     "  check CONFIG.yaml   validate the experiment and its plugins without running\n"
     "  plugins             list the plugins found: name, kind, version, ABI, path\n"
     "  describe NAME       print a contact model's or machine's parameters\n"
+    "  describe --all      print the configuration reference (--markdown: as Markdown)\n"
+    "  plot RESULTS... NAME... -o FILE  draw histories against time (PNG, SVG, PDF)\n"
+    "  render RESULTS -o FILE  draw the balls of a snapshot, walls outlined\n"
+    "\n"
+    "Options:\n"
+    "  -h, --help          display this help and exit\n"
+    "      --version       output version information and exit\n"
     "\n"
     "Options of run and check:\n"
-    "  --set PATH=VALUE    override a config value (repeatable), e.g.\n"
-    "                      --set machine.params.normal_stress=\"67.8 kPa\"\n"
-    "  --out DIR           output directory (overrides output.dir)\n"
-    "  --plugin-path DIRS  extra plugin directories (colon-separated)\n"
-    "  --threads N         threads (default $HEMPDEM_THREADS, else all cores);\n"
-    "                      results do not depend on it\n"
-    "  --jobs N            sweep members run at once, each its own process with\n"
-    "                      threads / N threads (default: as many as cores)\n"
-    "  --quiet             no progress bar or messages\n"
+    "      --set PATH=VALUE    override a config value (repeatable), e.g.\n"
+    "                          --set machine.params.normal_stress=\"67.8 kPa\"\n"
+    "      --out DIR           output directory (overrides output.dir)\n"
+    "      --plugin-path DIRS  extra plugin directories (colon-separated)\n"
+    "  -t, --threads N         threads (default $HEMPDEM_THREADS, else all cores);\n"
+    "                          results do not depend on it\n"
+    "  -j, --jobs N            sweep members run at once, each its own process with\n"
+    "                          threads / N threads (default: as many as cores)\n"
+    "  -q, --quiet             no progress bar or messages\n"
     "\n"
-    "  hempdem --version   print the version and plugin ABI\n"
-    "  hempdem COMMAND --help   options of one command\n"
+    "'hempdem COMMAND --help' describes one command.\n"
     "\n"
-    "Exit status: 0 success, 1 the simulation failed, 2 bad command line or input.\n"
-    "Results: OUT/summary.json and OUT/results.h5 (see docs/user-guide.md).\n";
+    "Environment:\n"
+    "  HEMPDEM_THREADS      default number of threads (default: all cores)\n"
+    "  HEMPDEM_PLUGIN_PATH  extra plugin directories (colon-separated), searched\n"
+    "                       after --plugin-path\n"
+    "\n"
+    "Files:\n"
+    "  OUT/summary.json and OUT/results.h5, OUT = output.dir or --out; a sweep\n"
+    "  writes one sub-directory per member, a calibration one per trial.\n"
+    "\n";
+
+/* The end of every --help: exit status, see also, bugs (help.h). */
+const char hdem_help_footer[] =
+    "Exit status:\n"
+    "  0  success (run: every simulation completed, a calibration converged;\n"
+    "     check: the experiment is valid)\n"
+    "  1  the simulation failed (summary.json says why), a sweep member failed, or\n"
+    "     a calibration did not converge\n"
+    "  2  bad command line, experiment file, plugin or results file; nothing was\n"
+    "     run\n"
+    "\n"
+    "See also: docs/user-guide.md (writing an experiment), docs/config-reference.md\n"
+    "(every key, or 'hempdem describe --all'), the hempdem(1) manual page.\n"
+    "Report bugs to the hempdem issue tracker.\n";
+
+/* A command's options: its summary, -h/--help and the footer (help.h). */
+static void
+setup_command_help(GOptionContext *ctx, const char *summary, GOptionEntry *entries, gboolean *help)
+{
+  g_option_context_set_summary(ctx, summary);
+  g_option_context_set_description(ctx, hdem_help_footer);
+  hdem_option_help_add(ctx, help);
+  g_option_context_add_main_entries(ctx, entries, NULL);
+}
 
 static int
 parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *opt,
                   char **plugin_path_out, char **out_out, char ***sets_out)
 {
-  gboolean quiet = FALSE;
+  gboolean quiet = FALSE, help = FALSE;
   int threads = 0;
   GOptionEntry entries[] = {
-      {"threads", 't', 0, G_OPTION_ARG_INT, &threads, "threads (default: all cores)", "N"},
-    {"jobs", 'j', 0, G_OPTION_ARG_INT, &opt->jobs,
-     "sweep members run at once as separate processes (default: as many as cores)", "N"},
-      {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out, "override a config value", "PATH=VALUE"},
-      {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory", "DIR"},
-      {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out, "extra plugin directories",
-       "DIRS"},
+      {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out,
+       "override a config value by its dotted path; VALUE is YAML (repeatable)", "PATH=VALUE"},
+      {"out", 0, 0, G_OPTION_ARG_FILENAME, out_out, "output directory (overrides output.dir)",
+       "DIR"},
+      {"plugin-path", 0, 0, G_OPTION_ARG_STRING, plugin_path_out,
+       "extra plugin directories (colon-separated)", "DIRS"},
+      {"threads", 't', 0, G_OPTION_ARG_INT, &threads,
+       "threads (default: $HEMPDEM_THREADS, else all cores); results do not depend on it", "N"},
+      {"jobs", 'j', 0, G_OPTION_ARG_INT, &opt->jobs,
+       "sweep members run at once as separate processes (default: as many as cores)", "N"},
       {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "no progress bar or messages", NULL},
       {NULL}};
   GOptionContext *ctx = g_option_context_new("CONFIG.yaml");
-  g_option_context_set_summary(ctx, strcmp(command, "run") == 0
-                                        ? "Run an experiment (or its sweep)."
-                                        : "Validate an experiment without running it.");
-  g_option_context_add_main_entries(ctx, entries, NULL);
+  setup_command_help(
+      ctx,
+      strcmp(command, "run") == 0
+          ? "Run an experiment: one simulation, or one per member of its sweep: (in\n"
+            "parallel processes), or the trials of its calibrate: search. Writes\n"
+            "summary.json and results.h5 into the output directory."
+          : "Validate an experiment without running it: the file, every --set, every sweep\n"
+            "member, the plugins and their parameters, and the machine's scene (walls,\n"
+            "balls) and first time step. Problems are reported as FILE:LINE:COL: error: ...",
+      entries, &help);
   GError *e = NULL;
   gboolean ok = g_option_context_parse(ctx, argc, argv, &e);
+  if (ok && help) {
+    hdem_option_help_print(ctx);
+    g_option_context_free(ctx);
+    return -1; /* done: exit 0 */
+  }
   g_option_context_free(ctx);
   if (!ok) {
-    g_printerr("hempdem %s: %s\n", command, e->message);
+    g_printerr("hempdem %s: %s (see hempdem %s --help)\n", command, e->message, command);
     g_error_free(e);
     return HDEM_EXIT_INPUT;
   }
@@ -90,6 +151,7 @@ cmd_run_or_check(int argc, char **argv, gboolean run)
   int code =
       parse_run_options(&argc, &argv, run ? "run" : "check", &opt, &plugin_path, &out, &sets);
   if (code == HDEM_EXIT_OK) code = run ? hdem_cmd_run(&opt) : hdem_cmd_check(&opt);
+  if (code < 0) code = HDEM_EXIT_OK; /* --help */
   g_free(plugin_path);
   g_free(out);
   g_strfreev(sets);
@@ -100,17 +162,35 @@ static int
 cmd_list_or_describe(int argc, char **argv, gboolean describe)
 {
   char *plugin_path = NULL;
-  gboolean markdown = FALSE;
-  GOptionEntry entries[] = {
-      {"plugin-path", 0, 0, G_OPTION_ARG_STRING, &plugin_path, "extra plugin directories", "DIRS"},
-      {"markdown", 0, 0, G_OPTION_ARG_NONE, &markdown, "print Markdown (describe)", NULL},
+  gboolean markdown = FALSE, all = FALSE, help = FALSE;
+  GOptionEntry list_entries[] = {{"plugin-path", 0, 0, G_OPTION_ARG_STRING, &plugin_path,
+                                  "extra plugin directories (colon-separated)", "DIRS"},
+                                 {NULL}};
+  GOptionEntry describe_entries[] = {
+      {"all", 'a', 0, G_OPTION_ARG_NONE, &all,
+       "every core section of the experiment file, the quantities and every plugin class found",
+       NULL},
+      {"markdown", 0, 0, G_OPTION_ARG_NONE, &markdown,
+       "print Markdown (--all --markdown is docs/config-reference.md)", NULL},
+      list_entries[0],
       {NULL}};
-  GOptionContext *ctx = g_option_context_new(describe ? "NAME" : "");
-  g_option_context_set_summary(ctx, describe ? "Print the parameters of a contact model or machine."
-                                             : "List the plugins found on the search path.");
-  g_option_context_add_main_entries(ctx, entries, NULL);
+  GOptionContext *ctx = g_option_context_new(describe ? "NAME | --all" : "");
+  setup_command_help(ctx,
+                     describe ? "Print the parameters of a contact model, bond model or machine "
+                                "(hempdem plugins\nlists them): key, type and unit, default, "
+                                "range, meaning; with --all the\nconfiguration reference."
+                              : "List the plugins found on the search path: the experiment's "
+                                "plugins:, --plugin-path,\n$HEMPDEM_PLUGIN_PATH, the build "
+                                "tree (when run from it), the install directory.",
+                     describe ? describe_entries : list_entries, &help);
   GError *e = NULL;
   gboolean ok = g_option_context_parse(ctx, &argc, &argv, &e);
+  if (ok && help) {
+    hdem_option_help_print(ctx);
+    g_option_context_free(ctx);
+    g_free(plugin_path);
+    return HDEM_EXIT_OK;
+  }
   g_option_context_free(ctx);
   if (!ok) {
     g_printerr("hempdem %s: %s\n", describe ? "describe" : "plugins", e->message);
@@ -118,13 +198,17 @@ cmd_list_or_describe(int argc, char **argv, gboolean describe)
     g_free(plugin_path);
     return HDEM_EXIT_INPUT;
   }
-  if (describe && argc != 2) {
-    g_printerr("hempdem describe: give one class name (hempdem plugins lists them)\n");
+  if (describe && argc != (all ? 1 : 2)) {
+    g_printerr(all ? "hempdem describe: --all takes no NAME\n"
+                   : "hempdem describe: give one class name (hempdem plugins lists them) or "
+                     "--all\n");
     g_free(plugin_path);
     return HDEM_EXIT_INPUT;
   }
   HdemRegistry *reg = hdem_registry_for(NULL, ".", plugin_path, NULL);
-  int code = describe ? hdem_describe(reg, argv[1], markdown) : hdem_list_plugins(reg);
+  int code = !describe ? hdem_list_plugins(reg)
+             : all     ? hdem_describe_all(reg, markdown)
+                       : hdem_describe(reg, argv[1], markdown);
   hdem_registry_free(reg);
   g_free(plugin_path);
   return code;
@@ -134,12 +218,15 @@ int
 main(int argc, char **argv)
 {
   if (argc < 2) {
-    fputs(usage_text, stderr);
+    fputs("Usage: hempdem COMMAND [OPTION]... [ARGUMENT]...\n"
+          "Try 'hempdem --help' for more information.\n",
+          stderr);
     return HDEM_EXIT_INPUT;
   }
   const char *cmd = argv[1];
   if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
     fputs(usage_text, stdout);
+    fputs(hdem_help_footer, stdout);
     return HDEM_EXIT_OK;
   }
   if (strcmp(cmd, "--version") == 0) {
@@ -158,8 +245,13 @@ main(int argc, char **argv)
     code = cmd_list_or_describe(argc - 1, argv + 1, FALSE);
   else if (strcmp(cmd, "describe") == 0)
     code = cmd_list_or_describe(argc - 1, argv + 1, TRUE);
+  else if (strcmp(cmd, "plot") == 0)
+    code = hdem_cmd_plot(argc - 1, argv + 1);
+  else if (strcmp(cmd, "render") == 0)
+    code = hdem_cmd_render(argc - 1, argv + 1);
   else {
-    g_printerr("hempdem: unknown command '%s' (commands: run, check, plugins, describe; see "
+    g_printerr("hempdem: unknown command '%s' (commands: run, check, plugins, describe, plot, "
+               "render; see "
                "hempdem --help)\n",
                cmd);
     code = HDEM_EXIT_INPUT;

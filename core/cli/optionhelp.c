@@ -1,0 +1,25 @@
+/* optionhelp.c — a command's --help in plain ASCII (see optionhelp.h). */
+#include "optionhelp.h"
+
+#include <stdio.h>
+
+void
+hdem_option_help_add(GOptionContext *ctx, gboolean *help)
+{
+  GOptionEntry own[] = {
+      {"help", 'h', 0, G_OPTION_ARG_NONE, help, "display this help and exit", NULL}, {NULL}};
+  g_option_context_set_help_enabled(ctx, FALSE);
+  g_option_context_add_main_entries(ctx, own, NULL);
+}
+
+void
+hdem_option_help_print(GOptionContext *ctx)
+{
+  char *text = g_option_context_get_help(ctx, TRUE, NULL);
+  char **parts = g_strsplit(text, "\xe2\x80\xa6", -1); /* U+2026 */
+  char *ascii = g_strjoinv("...", parts);
+  fputs(ascii, stdout);
+  g_free(ascii);
+  g_strfreev(parts);
+  g_free(text);
+}
