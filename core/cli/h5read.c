@@ -260,6 +260,48 @@ is_member_name(const char *name)
   return TRUE;
 }
 
+/* Labels the sweep members refs[first..] by what differs between their
+ * resolved configs (/config), e.g. "normal_stress: 44.3 kPa": the lines of
+ * the YAML that are not the same in every member, at most two of them. The
+ * member directory names stay when the configs cannot be read. */
+static void
+label_members(GPtrArray *refs, guint first)
+{
+  guint n = refs->len - first;
+  if (n < 2) return;
+  char ***lines = g_new0(char **, n);
+  gboolean ok = TRUE;
+  for (guint k = 0; k < n && ok; k++) {
+    HdemResultsRef *ref = g_ptr_array_index(refs, first + k);
+    HdemH5 *f = hdem_h5_open(ref->path, NULL);
+    char *yaml = f ? hdem_h5_string_attr(f, "/config", "yaml") : NULL;
+    hdem_h5_close(f);
+    ok = yaml != NULL;
+    lines[k] = ok ? g_strsplit(yaml, "\n", -1) : NULL;
+    g_free(yaml);
+  }
+  for (guint k = 0; k < n && ok; k++) ok = g_strv_length(lines[k]) == g_strv_length(lines[0]);
+  for (guint k = 0; k < n && ok; k++) {
+    GString *label = g_string_new(NULL);
+    int shown = 0;
+    for (guint l = 0; lines[0][l] && shown < 2; l++) {
+      gboolean same = TRUE;
+      for (guint m = 1; m < n && same; m++) same = strcmp(lines[m][l], lines[0][l]) == 0;
+      if (same) continue;
+      g_string_append_printf(label, "%s%s", shown++ ? ", " : "", g_strstrip(lines[k][l]));
+    }
+    HdemResultsRef *ref = g_ptr_array_index(refs, first + k);
+    if (shown > 0) {
+      g_free(ref->label);
+      ref->label = g_string_free(label, FALSE);
+    } else {
+      g_string_free(label, TRUE);
+    }
+  }
+  for (guint k = 0; k < n; k++) g_strfreev(lines[k]);
+  g_free(lines);
+}
+
 gboolean
 hdem_results_resolve(const char *arg, GPtrArray *out, GError **error)
 {
@@ -296,6 +338,7 @@ hdem_results_resolve(const char *arg, GPtrArray *out, GError **error)
   }
   if (d) g_dir_close(d);
   g_ptr_array_sort(members, compare_names);
+  guint first = out->len;
   for (guint k = 0; k < members->len; k++) {
     char *file = g_build_filename(arg, g_ptr_array_index(members, k), NULL);
     char *h5 = g_build_filename(file, "results.h5", NULL);
@@ -303,6 +346,7 @@ hdem_results_resolve(const char *arg, GPtrArray *out, GError **error)
     g_free(h5);
     g_free(file);
   }
+  label_members(out, first);
   gboolean ok = members->len > 0;
   if (!ok)
     g_set_error(error, HDEM_H5_ERROR, HDEM_H5_ERROR_MISSING,
