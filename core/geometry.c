@@ -18,16 +18,6 @@ sub3(const double a[3], const double b[3], double out[3])
   out[2] = a[2] - b[2];
 }
 
-static inline void
-cross3(const double a[3], const double b[3], double out[3])
-{
-  double x = a[1] * b[2] - a[2] * b[1];
-  double y = a[2] * b[0] - a[0] * b[2];
-  double z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x;
-  out[1] = y;
-  out[2] = z;
-}
 
 static inline double
 clamp(double x, double lo, double hi)
@@ -86,7 +76,7 @@ query_rectangle(const HdemPrimitive *prim, const double c[3], double r, double m
   double h = hdem_dot3(w, n);
   double reach = r + margin;
   if (!(fabs(h) < reach)) return FALSE;
-  cross3(n, u, v);
+  hdem_cross3(n, u, v);
   double s = hdem_dot3(w, u), t = hdem_dot3(w, v);
   double ha = 0.5 * prim->a, hb = 0.5 * prim->b;
   double ds = clamp(s, -ha, ha) - s, dt = clamp(t, -hb, hb) - t;
@@ -306,7 +296,7 @@ hdem_primitive_bounds(const HdemPrimitive *prim, double lo[3], double hi[3])
   double ext[3], v[3];
   switch (prim->type) {
     case HDEM_PRIM_RECTANGLE:
-      cross3(prim->n, prim->u, v);
+      hdem_cross3(prim->n, prim->u, v);
       for (int i = 0; i < 3; i++) {
         double e = 0.5 * prim->a * fabs(prim->u[i]) + 0.5 * prim->b * fabs(v[i]);
         lo[i] = prim->p[i] - e;
@@ -497,7 +487,7 @@ hdem_primitive_normalise(HdemPrimitive *prim, GError **error)
       sub3(x.u, x.p, ab);
       sub3(x.q, x.p, ac);
       sub3(x.q, x.u, bc);
-      cross3(ab, ac, m);
+      hdem_cross3(ab, ac, m);
       double edge2 = fmax(hdem_dot3(ab, ab), fmax(hdem_dot3(ac, ac), hdem_dot3(bc, bc)));
       /* |m| = twice the area; compare with the longest edge squared */
       if (!(sqrt(hdem_dot3(m, m)) > tiny * edge2) || !unit(m)) {
@@ -550,9 +540,9 @@ hdem_quat_rotate(const double q[4], const double v[3], double out[3])
   const double qv[3] = {q[1], q[2], q[3]};
   const double vv[3] = {v[0], v[1], v[2]};
   double t[3], s[3];
-  cross3(qv, vv, t);
+  hdem_cross3(qv, vv, t);
   for (int i = 0; i < 3; i++) t[i] *= 2.0;
-  cross3(qv, t, s);
+  hdem_cross3(qv, t, s);
   for (int i = 0; i < 3; i++) out[i] = vv[i] + q[0] * t[i] + s[i];
 }
 

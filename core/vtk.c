@@ -8,14 +8,6 @@
 #include "geometry.h"
 #include "vec3.h"
 
-static void
-cross3(const double a[3], const double b[3], double out[3])
-{
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 #define CIRCLE_SEGMENTS 48
 
 typedef struct {
@@ -220,10 +212,10 @@ plane_basis(const double n[3], double e1[3], double e2[3])
           : fabs(n[1]) <= fabs(n[2])                           ? 1
                                                                : 2;
   ref[k] = 1;
-  cross3(n, ref, e1);
+  hdem_cross3(n, ref, e1);
   double l = hdem_norm3(e1);
   for (int c = 0; c < 3; c++) e1[c] /= l;
-  cross3(n, e1, e2);
+  hdem_cross3(n, e1, e2);
 }
 
 /* c + x e1 + y e2 + z n */
@@ -275,7 +267,7 @@ add_primitive(Surface *s, const HdemPrimitive *p, const double box_c[3], double 
       break;
     }
     case HDEM_PRIM_RECTANGLE: {
-      cross3(p->n, p->u, e2);
+      hdem_cross3(p->n, p->u, e2);
       double ha = p->a / 2, hb = p->b / 2;
       gint64 q[4] = {add_local(s, p->p, p->u, e2, p->n, -ha, -hb, 0),
                      add_local(s, p->p, p->u, e2, p->n, ha, -hb, 0),
