@@ -14,11 +14,18 @@ project('hempdem', 'c',
 # host minor. The major is part of the entry symbol (hempdem_plugin_entry_v1).
 # ---------------------------------------------------------------------------
 abi_major = 1
-abi_minor = 1
+abi_minor = 2 # 1.2: HdemMachineClass save/restore/flags, host checkpoint_put/count/get
 
 cc = meson.get_compiler('c')
 if get_option('native')
   add_project_arguments('-march=native', language : 'c')
+endif
+if get_option('fuzz')
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang (CC=clang meson setup build-fuzz -Dfuzz=true)')
+  endif
+  # coverage for libFuzzer in the core and in every plugin
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
 endif
 add_project_arguments('-D_GNU_SOURCE', '-fno-math-errno', '-Wno-missing-field-initializers',
   language : 'c')

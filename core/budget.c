@@ -37,10 +37,22 @@ address_space_used(void)
   return pages * (double)sysconf(_SC_PAGESIZE);
 }
 
+/* $HEMPDEM_MEMORY_LIMIT (bytes) caps the estimate: the fuzzer (tests/fuzz)
+ * and tests use it to make the refusal cheap to reach. */
+static double
+env_limit(void)
+{
+  const char *s = g_getenv("HEMPDEM_MEMORY_LIMIT");
+  if (!s || !*s) return HUGE_VAL;
+  char *end = NULL;
+  double v = g_ascii_strtod(s, &end);
+  return end && *end == '\0' && v >= 0 ? v : HUGE_VAL;
+}
+
 double
 hdem_budget_available(void)
 {
-  double avail = meminfo_available();
+  double avail = MIN(meminfo_available(), env_limit());
   struct rlimit lim;
   if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
     avail = MIN(avail, (double)lim.rlim_cur - address_space_used());

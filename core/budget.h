@@ -10,7 +10,8 @@
 #define HDEM_BYTES_PER_BALL 1200.0
 
 /* Bytes this process may still allocate: the smaller of the memory the
- * kernel reports available and what the address-space limit leaves. */
+ * kernel reports available, what the address-space limit leaves and
+ * $HEMPDEM_MEMORY_LIMIT (bytes, when set). */
 double hdem_budget_available(void);
 
 /* TRUE when `total` balls fit; else an error for `what` with the estimate. */

@@ -575,6 +575,13 @@ hdem_config_load_string(const char *text, const char *file_name, GError **error)
 }
 
 HdemNode *
+hdem_config_load_data(const char *data, gsize length, const char *file_name, GError **error)
+{
+  g_return_val_if_fail(data != NULL || length == 0, NULL);
+  return config_load(data != NULL ? data : "", length, file_name, 0, error);
+}
+
+HdemNode *
 hdem_config_load_file(const char *path, GError **error)
 {
   char *text = NULL;

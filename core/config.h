@@ -45,6 +45,10 @@ struct HdemNode {
  * HDEM_CONFIG_ERROR_IO when the file cannot be read, else _INVALID. */
 HdemNode *hdem_config_load_file(const char *path, GError **error);
 HdemNode *hdem_config_load_string(const char *text, const char *file_name, GError **error);
+/* As hdem_config_load_file, from `length` bytes in memory (NUL bytes and all,
+ * as a file's contents would be; need not be NUL-terminated). */
+HdemNode *hdem_config_load_data(const char *data, gsize length, const char *file_name,
+                                GError **error);
 
 HdemNode *hdem_node_new_scalar(const char *text, const char *file, int line, int col);
 HdemNode *hdem_node_copy(const HdemNode *node); /* deep copy; parent of the copy is NULL */

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "crash.h"
 #include "host.h"
 #include "sampler.h"
 #include "schema.h"
@@ -93,6 +94,8 @@ typedef struct {
   double history_every;
   double snapshot_every;
   int vtk, xdmf;
+  double checkpoint_every;
+  double checkpoint_wall;
 } Output;
 #define U(f) offsetof(Output, f)
 static const HdemParam output_table[] = {
@@ -106,6 +109,13 @@ static const HdemParam output_table[] = {
      "also write each snapshot as ParaView files: vtk/*.vtp and particles/bonds/walls.pvd"},
     {"xdmf", HDEM_PARAM_BOOL, U(xdmf), NULL, "true", 0, 0, 0,
      "keep results.xdmf (ParaView's view of the snapshots in results.h5) up to date"},
+    {"checkpoint_every", HDEM_PARAM_QUANTITY_OR_STEPS, U(checkpoint_every), NULL, OPT, 0, 0, 0,
+     "write checkpoint.h5 (for hempdem run --resume) every this many steps (bare integer) or "
+     "this much simulated time (default: none, besides the one at a stop)"},
+    {"checkpoint_wall", HDEM_PARAM_DOUBLE, U(checkpoint_wall), "s", OPT, 0, HUGE_VAL,
+     HDEM_PARAM_MIN_EXCLUSIVE,
+     "also write checkpoint.h5 whenever this much wall-clock time has passed since the last "
+     "one, e.g. \"10 min\" (default: none)"},
     {NULL}};
 
 typedef struct {
@@ -192,6 +202,7 @@ model_create(HdemSim *sim, const HdemClass *cls, const HdemNode *params, char *l
   const HdemContactModelClass *mc = cls->model;
   HdemModel *m = g_new0(HdemModel, 1);
   m->cls = mc;
+  m->plugin = cls->plugin;
   m->label = label;
   m->pairs = g_array_new(FALSE, FALSE, sizeof(HdemMaterialPair));
   m->params = g_malloc0(MAX(mc->params_size, 1));
@@ -199,7 +210,9 @@ model_create(HdemSim *sim, const HdemClass *cls, const HdemNode *params, char *l
   g_ptr_array_add(sim->models, m); /* freed with the sim from here on */
   HdemParamContext ctx = hdem_sim_param_context(sim);
   if (mc->params && !hdem_params_read(params, mc->params, m->params, &ctx, error)) return NULL;
+  HdemCrashFrame saved = hdem_crash_enter(m->plugin, "create");
   m->self = mc->create(sim, m->params);
+  hdem_crash_leave(saved);
   if (!m->self) {
     GError *e = hdem_sim_take_error(sim, "create");
     hdem_propagate_prefixed(error, e, "%s: ", label);
@@ -340,6 +353,8 @@ setup_output(HdemSim *sim, const HdemNode *node, GError **error)
   sim->output.snapshot_every = o.snapshot_every;
   sim->output.vtk = o.vtk;
   sim->output.xdmf = o.xdmf;
+  sim->output.checkpoint_every = o.checkpoint_every;
+  sim->output.checkpoint_wall = o.checkpoint_wall;
   hdem_params_clear(output_table, &o);
   return TRUE;
 }
@@ -355,6 +370,7 @@ setup_machine(HdemSim *sim, const HdemNode *node, const HdemRegistry *reg, gbool
       find_class(reg, HDEM_CLASS_MACHINE, m.plugin, hdem_node_lookup(node, "plugin"), &cls, error);
   if (ok) {
     sim->machine_cls = cls->machine;
+    sim->machine_plugin = cls->plugin;
     sim->machine_params = g_malloc0(MAX(cls->machine->params_size, 1));
     HdemParamContext ctx = hdem_sim_param_context(sim);
     ok = !cls->machine->params ||
@@ -369,7 +385,9 @@ setup_machine(HdemSim *sim, const HdemNode *node, const HdemRegistry *reg, gbool
     ok = FALSE;
   }
   if (ok && build) {
+    HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "create");
     sim->machine = sim->machine_cls->create(sim, sim->machine_params);
+    hdem_crash_leave(saved);
     if (!sim->machine) {
       GError *e = hdem_sim_take_error(sim, "create");
       hdem_propagate_prefixed(error, e, "machine %s: ", m.plugin);
@@ -492,7 +510,17 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     if (ok && sim->dt_mode == HDEM_DT_FIXED) {
       double crit = hdem_sim_critical_timestep(sim, error);
       ok = crit >= 0;
-      if (ok && sim->dt > crit)
+      /* velocity Verlet on a spring of period 2 pi sqrt(m/k) is unstable above
+       * dt = 2 sqrt(m/k), twice the critical step: such a run can only blow up */
+      if (ok && sim->dt > 2.0 * crit) {
+        hdem_node_set_error(error, hdem_config_get(config, "solver.timestep"),
+                            "%g s is more than twice the critical time step %g s that the "
+                            "contact stiffness and the lightest ball allow (above 2x velocity "
+                            "Verlet is unstable: the run would blow up); use timestep: auto "
+                            "(%.3g s here) or at most %.3g s",
+                            sim->dt, crit, sim->dt_safety * crit, crit);
+        ok = FALSE;
+      } else if (ok && sim->dt > crit)
         hdem_sim_warn(sim,
                       "solver.timestep %g s is larger than the critical time step %g s the "
                       "contact stiffness allows: expect the run to blow up (use timestep: auto "

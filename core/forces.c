@@ -7,6 +7,7 @@
  * threads. */
 #include "sim.h"
 
+#include "crash.h"
 #include "geometry.h"
 #include "order.h"
 #include "threads.h"
@@ -116,7 +117,9 @@ static void
 stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const Target *t, const Pass *pass)
 {
   HdemContactBatch *b = &bb->b;
+  HdemCrashFrame saved = hdem_crash_enter(m->plugin, "stiffness");
   m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
+  hdem_crash_leave(saved);
   for (gsize c = 0; c < b->n; c++) {
     gint64 k = bb->entry[c];
     gint64 i = t->bi[k];
@@ -152,7 +155,9 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
   memset(bb->status, 0, sizeof(int32_t) * n);
   b->dt = sim->at_rest ? 0.0 : sim->dt;
   b->time = sim->time;
+  HdemCrashFrame saved = hdem_crash_enter(m->plugin, "compute");
   m->cls->compute(m->self, b);
+  hdem_crash_leave(saved);
   b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;
   b->energy = energy;
 
@@ -759,7 +764,9 @@ probe_one(HdemSim *sim, gint64 i, gint16 model, gint32 pair, gboolean wall, doub
   b->n = 0;
   batch_push(bb, NULL, 0, pair, up, 0.0, zero, zero, r, wall ? 0.0 : r, B->mass[i],
              wall ? INFINITY : B->mass[i], r, wall ? 0.0 : r);
+  HdemCrashFrame saved = hdem_crash_enter(m->plugin, "stiffness");
   m->cls->stiffness(m->self, b, b->fx, b->fy, b->fz);
+  hdem_crash_leave(saved);
   b->n = 0;
   *K = MAX(*K, b->fx[0]);
   *Kr = MAX(*Kr, b->fy[0] * r * r + b->fz[0]);

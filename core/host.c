@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "checkpoint.h"
 #include "cluster.h"
 #include "region.h"
 #include "screen.h"
@@ -779,6 +780,9 @@ static const HdemHost host_table = {
     .particle_class_count = particle_class_count,
     .particle_class_name = particle_class_name,
     .region_from_node = region_from_node,
+    .checkpoint_put = hdem_checkpoint_put,
+    .checkpoint_count = hdem_checkpoint_count,
+    .checkpoint_get = hdem_checkpoint_get,
 };
 
 const HdemHost *

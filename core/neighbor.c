@@ -283,7 +283,7 @@ wall_list_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64
   pairlist_install(&nb->walls, b->n, row_len, partners, map, FALSE, NULL, NULL);
   g_array_free(row_len, TRUE);
   nb->xw = g_realloc_n(nb->xw, (gsize)MAX(b->n, 1), sizeof(double[3]));
-  memcpy(nb->xw, b->x, sizeof(double[3]) * (gsize)b->n);
+  if (b->n > 0) memcpy(nb->xw, b->x, sizeof(double[3]) * (gsize)b->n); /* b->x NULL with no balls */
   for (guint k = 0; k < w->bodies->len; k++) hdem_walls_body(w, (gint32)k)->moved = 0.0;
 }
 
@@ -330,8 +330,10 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
   /* --- reference state for the rebuild test --- */
   nb->x0 = g_realloc_n(nb->x0, (gsize)MAX(n, 1), sizeof(double[3]));
   nb->r0 = g_renew(double, nb->r0, MAX(n, 1));
-  memcpy(nb->x0, b->x, sizeof(double[3]) * (gsize)n);
-  memcpy(nb->r0, b->radius, sizeof(double) * (gsize)n);
+  if (n > 0) { /* memcpy from NULL (no balls yet) is undefined even for 0 bytes */
+    memcpy(nb->x0, b->x, sizeof(double[3]) * (gsize)n);
+    memcpy(nb->r0, b->radius, sizeof(double) * (gsize)n);
+  }
   nb->n0 = n;
   nb->builds++;
 }

@@ -3,6 +3,8 @@
  * machines add through host->quantity_add. */
 #include "sim.h"
 
+#include "crash.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -21,6 +23,7 @@ hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, gu
   q->flags = flags;
   q->fn = fn;
   q->data = data;
+  q->plugin = hdem_crash_frame.plugin; /* a machine publishes from its create() */
   g_ptr_array_add(sim->quantities, q);
   return HDEM_OK;
 }

@@ -3,6 +3,7 @@
 #include "registry.h"
 
 #include "config.h"
+#include "crash.h"
 
 #include <dlfcn.h>
 #include <errno.h>
@@ -24,6 +25,8 @@
 
 /* The descriptor of ABI 1.0 ends with `init`; later minors only append, so
  * this is the smallest descriptor any loadable plugin can have. */
+/* The machine class of ABI 1.0 and 1.1 ends with destroy. */
+#define HDEM_MACHINE_CLASS_MIN_SIZE (offsetof(HdemMachineClass, destroy) + sizeof(void (*)(void *)))
 #define HDEM_PLUGIN_INFO_MIN_SIZE                                                                  \
   (offsetof(HdemPluginInfo, init) + sizeof(((HdemPluginInfo *)0)->init))
 /* Guards against a parameter table without its NULL-name terminator. */
@@ -342,14 +345,24 @@ registrar_add(HdemRegistrar *r, HdemClassKind kind, const void *cls, const char 
                               "class its own name",
                               path, what, name);
   }
-  HdemClass *c = g_new0(HdemClass, 1);
+  /* a machine class of an older minor (shorter struct) is copied into a
+   * zero-padded full-size one right behind the HdemClass (freed with it), so
+   * the fields appended later read as NULL / 0 */
+  const HdemMachineClass *mcls = cls;
+  gboolean pad = kind == HDEM_CLASS_MACHINE && mcls->struct_size < sizeof(HdemMachineClass);
+  HdemClass *c = g_malloc0(sizeof(HdemClass) + (pad ? sizeof(HdemMachineClass) : 0));
   c->kind = kind;
   c->name = name;
   c->plugin = &r->plugin->pub;
-  if (kind == HDEM_CLASS_CONTACT_MODEL)
+  if (kind == HDEM_CLASS_CONTACT_MODEL) {
     c->model = cls;
-  else
+  } else if (pad) {
+    HdemMachineClass *copy = (HdemMachineClass *)(c + 1);
+    memcpy(copy, mcls, mcls->struct_size);
+    c->machine = copy;
+  } else {
     c->machine = cls;
+  }
   g_ptr_array_add(r->classes, c);
   return HDEM_OK;
 }
@@ -395,13 +408,14 @@ hdem_registry_register_machine(HdemRegistrar *reg, const HdemMachineClass *cls)
                             "%s: register_machine() was given NULL: pass the address of a "
                             "static HdemMachineClass",
                             path);
-  if (cls->struct_size < sizeof(HdemMachineClass))
+  /* ABI 1.0/1.1 classes end at destroy; the 1.2 fields (save, restore, flags) are optional */
+  if (cls->struct_size < HDEM_MACHINE_CLASS_MIN_SIZE)
     return registrar_refuse(reg, HDEM_PLUGIN_ERROR_STRUCT_SIZE,
                             "%s: a machine class is too small (struct_size %zu, ABI %d.%d needs "
-                            "%zu): set struct_size = sizeof(HdemMachineClass) and rebuild the "
-                            "plugin",
+                            "at least %zu): set struct_size = sizeof(HdemMachineClass) and rebuild "
+                            "the plugin",
                             path, cls->struct_size, HDEM_ABI_MAJOR, HDEM_ABI_MINOR,
-                            sizeof(HdemMachineClass));
+                            (size_t)HDEM_MACHINE_CLASS_MIN_SIZE);
   return registrar_add(reg, HDEM_CLASS_MACHINE, cls, cls->name, check_machine(cls));
 }
 
@@ -512,7 +526,9 @@ run_init(HdemRegistry *reg, RegistryPlugin *p, const HdemPluginInfo *info, GErro
       .registry = reg, .plugin = p, .classes = g_ptr_array_new_with_free_func(g_free)};
   HdemRegistrar *outer = current_registrar;
   current_registrar = &r;
+  HdemCrashFrame saved = hdem_crash_enter(&p->pub, "init");
   int rc = info->init(reg->host, &r);
+  hdem_crash_leave(saved);
   current_registrar = outer;
 
   gboolean ok;

@@ -222,6 +222,18 @@ results_free(HdemResults *res, GError **error)
   return ok;
 }
 
+/* A handle with nothing open yet. */
+static HdemResults *
+results_alloc(const char *path)
+{
+  HdemResults *res = g_new0(HdemResults, 1);
+  res->path = g_strdup(path);
+  res->file = res->lcpl = res->acpl = -1;
+  res->histories = res->snapshots = res->bonds = res->walls = res->config = res->summary = -1;
+  res->history = g_array_new(FALSE, FALSE, sizeof(History));
+  return res;
+}
+
 HdemResults *
 hdem_results_create(const char *path, GError **error)
 {
@@ -231,11 +243,7 @@ hdem_results_create(const char *path, GError **error)
   /* every failure becomes a GError; HDF5 must not print its stack on stderr */
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
 
-  HdemResults *res = g_new0(HdemResults, 1);
-  res->path = g_strdup(path);
-  res->file = res->lcpl = res->acpl = -1;
-  res->histories = res->snapshots = res->bonds = res->walls = res->config = res->summary = -1;
-  res->history = g_array_new(FALSE, FALSE, sizeof(History));
+  HdemResults *res = results_alloc(path);
 
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   res->lcpl = H5Pcreate(H5P_LINK_CREATE);
@@ -274,6 +282,97 @@ fail:
   if (fapl >= 0) H5Pclose(fapl);
   results_free(res, NULL);
   return NULL;
+}
+
+static herr_t
+collect_names_cb(hid_t g, const char *name, const H5L_info_t *info, void *data)
+{
+  (void)g, (void)info;
+  g_ptr_array_add(data, g_strdup(name));
+  return 0;
+}
+
+HdemResults *
+hdem_results_open_resume(const char *path, gint64 snapshots, GError **error)
+{
+  g_return_val_if_fail(path != NULL, NULL);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  HdemResults *res = results_alloc(path);
+  res->lcpl = H5Pcreate(H5P_LINK_CREATE);
+  res->acpl = H5Pcreate(H5P_ATTRIBUTE_CREATE);
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_char_encoding(res->lcpl, H5T_CSET_UTF8);
+  H5Pset_create_intermediate_group(res->lcpl, 1);
+  H5Pset_char_encoding(res->acpl, H5T_CSET_UTF8);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V110);
+  H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+  res->file = H5Fopen(path, H5F_ACC_RDWR, fapl);
+  H5Pclose(fapl);
+  if (res->file < 0) {
+    set_hdf5_error(error, path, "cannot open the results file for appending");
+    goto fail;
+  }
+  const char *names[] = {"histories", "snapshots", "bonds", "walls", "config"};
+  hid_t *groups[] = {&res->histories, &res->snapshots, &res->bonds, &res->walls, &res->config};
+  for (gsize k = 0; k < G_N_ELEMENTS(names); k++)
+    if ((*groups[k] = H5Gopen2(res->file, names[k], H5P_DEFAULT)) < 0) {
+      set_hdf5_error(error, path, "cannot open group /%s", names[k]);
+      goto fail;
+    }
+  /* the summary of a stopped run is replaced by the final one */
+  if (H5Lexists(res->file, "summary", H5P_DEFAULT) > 0)
+    H5Ldelete(res->file, "summary", H5P_DEFAULT);
+  if ((res->summary = create_group(res, res->file, "summary", "/summary", error)) < 0) goto fail;
+  /* snapshots (and their bonds) written after the checkpoint are dropped */
+  hid_t parents[] = {res->snapshots, res->bonds};
+  for (gsize p = 0; p < G_N_ELEMENTS(parents); p++) {
+    GPtrArray *list = g_ptr_array_new_with_free_func(g_free);
+    H5Literate(parents[p], H5_INDEX_NAME, H5_ITER_INC, NULL, collect_names_cb, list);
+    for (guint k = 0; k < list->len; k++) {
+      const char *name = g_ptr_array_index(list, k);
+      if (g_ascii_strtoll(name, NULL, 10) >= snapshots) H5Ldelete(parents[p], name, H5P_DEFAULT);
+    }
+    g_ptr_array_free(list, TRUE);
+  }
+  return res;
+fail:
+  results_free(res, NULL);
+  return NULL;
+}
+
+int
+hdem_results_history_reopen(HdemResults *res, const char *name, gsize rows, GError **error)
+{
+  g_return_val_if_fail(res != NULL && name != NULL, -1);
+  if (!check_link_name(res, "history", name, error)) return -1;
+  if (H5Lexists(res->histories, name, H5P_DEFAULT) <= 0) return -2; /* never flushed */
+  hid_t dset = H5Dopen2(res->histories, name, H5P_DEFAULT);
+  if (dset < 0) {
+    set_hdf5_error(error, res->path, "cannot open history '%s'", name);
+    return -1;
+  }
+  hsize_t dims[2] = {0, 2};
+  hid_t space = H5Dget_space(dset);
+  H5Sget_simple_extent_dims(space, dims, NULL);
+  H5Sclose(space);
+  if (dims[0] < rows) {
+    g_set_error(error, HDEM_RESULTS_ERROR, HDEM_RESULTS_ERROR_HDF5,
+                "%s: history '%s' has %" G_GUINT64_FORMAT
+                " rows, the checkpoint flushed %" G_GSIZE_FORMAT
+                ": the file does not belong to this checkpoint",
+                res->path, name, (guint64)dims[0], rows);
+    H5Dclose(dset);
+    return -1;
+  }
+  dims[0] = rows; /* rows sampled after the checkpoint are sampled again */
+  if (H5Dset_extent(dset, dims) < 0) {
+    set_hdf5_error(error, res->path, "cannot truncate history '%s'", name);
+    H5Dclose(dset);
+    return -1;
+  }
+  History h = {g_strdup(name), dset, rows};
+  g_array_append_val(res->history, h);
+  return (int)res->history->len - 1;
 }
 
 void

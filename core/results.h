@@ -45,6 +45,14 @@ typedef enum {
 typedef struct HdemResults HdemResults;
 
 HdemResults *hdem_results_create(const char *path, GError **error);
+/* Opens an existing results.h5 to continue a run from a checkpoint
+ * (hempdem run --resume): snapshots and bonds entries with index >=
+ * `snapshots` are removed and /summary is emptied. */
+HdemResults *hdem_results_open_resume(const char *path, gint64 snapshots, GError **error);
+/* Reopens /histories/<name> truncated to `rows`; returns its handle, -2 when
+ * the history was never written (hdem_results_history_add it then), -1 with
+ * *error on failure. */
+int hdem_results_history_reopen(HdemResults *res, const char *name, gsize rows, GError **error);
 /* Closes the file (flushes first). NULL-safe. A failure to close is a g_warning. */
 void hdem_results_close(HdemResults *res);
 

@@ -6,10 +6,13 @@
 #include <string.h>
 #include <errno.h>
 #include <glib/gstdio.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "calibrate.h"
+#include "checkpoint.h"
+#include "crash.h"
 #include "experiment.h"
 #include "host.h"
 #include "json.h"
@@ -179,7 +182,9 @@ finished(HdemSim *sim, GError **error)
   }
   const HdemMachineClass *mc = sim->machine_cls;
   if (mc->finished) {
+    HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "finished");
     int r = mc->finished(sim->machine, sim);
+    hdem_crash_leave(saved);
     if (r < 0) {
       GError *e = hdem_sim_take_error(sim, "finished");
       hdem_propagate_prefixed(error, e, "machine %s, finished: ", mc->name);
@@ -220,9 +225,100 @@ snapshot_write(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf, int
   return vtk == NULL || hdem_vtk_write(vtk, sim, index, error);
 }
 
-/* Runs one set-up simulation in `dir`; returns "completed" or "failed". */
+/* ---------------- stops and checkpoints ---------------- */
+
+/* SIGINT / SIGTERM received (its number), 0 none. The handler only sets it;
+ * the loop finishes the step, writes a checkpoint and summary.json. A second
+ * signal takes the default action (and kills the member processes first). */
+static volatile sig_atomic_t stop_signal;
+static volatile pid_t child_pids[256]; /* running member processes (sweep parent) */
+static gint64 stop_at_step = -1;       /* --stop-at-step: a SIGINT after that step */
+static gboolean run_stopped;           /* a simulation (or a member) was stopped */
+
+static void
+on_signal(int sig)
+{
+  if (stop_signal) {
+    for (int k = 0; k < 256; k++)
+      if (child_pids[k] > 0) kill(child_pids[k], SIGKILL);
+    struct sigaction dfl;
+    memset(&dfl, 0, sizeof dfl);
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(sig, &dfl, NULL);
+    raise(sig);
+    return;
+  }
+  stop_signal = sig;
+}
+
+/* `restart`: interrupted system calls restart (a running simulation);
+ * without, waitpid returns EINTR so a sweep's parent can pass the stop on. */
+static void
+install_signals(gboolean restart)
+{
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = restart ? SA_RESTART : 0;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+/* The exit status of a stop: 128 + the signal (--stop-at-step: as SIGINT). */
+static int
+stop_exit_code(void)
+{
+  return stop_signal == SIGTERM ? HDEM_EXIT_SIGTERM : HDEM_EXIT_SIGINT;
+}
+
+static gboolean
+stop_wanted(const HdemSim *sim)
+{
+  if (stop_at_step >= 0 && sim->step >= stop_at_step && !stop_signal) stop_signal = SIGINT;
+  return stop_signal != 0;
+}
+
+static void
+run_state_init(HdemRunState *rs)
+{
+  memset(rs, 0, sizeof *rs);
+  rs->snapshot_at = rs->sampled_at = -1;
+  rs->snap_time = g_array_new(FALSE, FALSE, sizeof(double));
+  rs->snap_balls = g_array_new(FALSE, FALSE, sizeof(gint64));
+}
+
+/* The last checkpoint written (or resumed from), for the messages. */
+typedef struct {
+  gint64 step; /* -1 none */
+  double time;
+  char *path;
+} LastCheckpoint;
+
+static gboolean
+checkpoint_now(HdemSim *sim, HdemResults *res, HdemRunState *rs, const Schedule *hist,
+               const Schedule *snap, const Schedule *ck, const char *dir, LastCheckpoint *last,
+               GError **error)
+{
+  /* results.h5 holds every row the checkpoint counts as flushed */
+  if (!hdem_histories_flush(sim, res, error)) return FALSE;
+  rs->hist_next = hist->next_time;
+  rs->snap_next = snap->next_time;
+  rs->ck_next = ck->next_time;
+  if (!hdem_checkpoint_write(sim, rs, dir, error)) return FALSE;
+  last->step = sim->step;
+  last->time = sim->time;
+  if (!last->path) last->path = g_build_filename(dir, "checkpoint.h5", NULL);
+  return TRUE;
+}
+
+/* Runs one set-up simulation in `dir` (continuing from `resumed` when not
+ * NULL: the state restored from its checkpoint); returns "completed",
+ * "stopped" or "failed". */
 static const char *
-run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
+run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *resumed,
+        char **error_out)
 {
   gint64 start = g_get_monotonic_time();
   GError *e = NULL;
@@ -231,44 +327,77 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   if (!ok)
     g_set_error(&e, G_FILE_ERROR, g_file_error_from_errno(errno), "cannot create %s: %s", dir,
                 g_strerror(errno));
+  HdemRunState own;
+  run_state_init(&own);
+  HdemRunState *rs = resumed ? resumed : &own;
   char *h5 = g_build_filename(dir, "results.h5", NULL);
-  ok = ok && (res = hdem_results_create(h5, &e)) != NULL;
-  g_free(h5);
-  if (ok) {
-    char *yaml = hdem_node_to_yaml(sim->config);
-    ok = hdem_results_write_config(res, yaml, &e) && hdem_walls_write(sim, res, &e);
-    g_free(yaml);
+  if (ok && resumed) {
+    ok = (res = hdem_results_open_resume(h5, rs->snapshots, &e)) != NULL;
+    for (guint k = 0; ok && k < sim->histories->len; k++) {
+      HdemHistory *h = g_ptr_array_index(sim->histories, k);
+      int handle = hdem_results_history_reopen(res, h->name, h->flushed, &e);
+      ok = handle != -1;
+      h->h5 = handle >= 0 ? handle : -1;
+    }
+  } else if (ok) {
+    ok = (res = hdem_results_create(h5, &e)) != NULL;
+    if (ok) {
+      char *yaml = hdem_node_to_yaml(sim->config);
+      ok = hdem_results_write_config(res, yaml, &e) && hdem_walls_write(sim, res, &e);
+      g_free(yaml);
+    }
   }
+  g_free(h5);
   HdemVtk *vtk = NULL;
   HdemXdmf *xdmf = sim->output.xdmf ? hdem_xdmf_new(dir, "results.h5") : NULL;
+  for (guint k = 0; ok && xdmf && resumed && k < rs->snap_time->len; k++)
+    ok = hdem_xdmf_add(xdmf, (int)k, g_array_index(rs->snap_time, double, k),
+                       (gsize)g_array_index(rs->snap_balls, gint64, k), &e);
   if (ok && sim->output.vtk) ok = (vtk = hdem_vtk_new(dir, &e)) != NULL;
-  Schedule hist = {sim->output.history_every, 0.0};
-  Schedule snap = {sim->output.snapshot_every, 0.0};
-  int snapshots = 0;
-  gint64 snapshot_at = -1; /* step of the last snapshot */
-  gint64 last_flush = g_get_monotonic_time(), last_progress = 0;
-  gint64 sampled_at = -1;
-  if (ok && schedule_due(&hist, 0, 0.0, sim->dt)) {
+  for (guint k = 0; vtk && resumed && k < rs->snap_time->len; k++)
+    hdem_vtk_add_existing(vtk, (int)k, g_array_index(rs->snap_time, double, k));
+  Schedule hist = {sim->output.history_every, rs->hist_next};
+  Schedule snap = {sim->output.snapshot_every, rs->snap_next};
+  Schedule ck = {sim->output.checkpoint_every, rs->ck_next};
+  double ck_wall = sim->output.checkpoint_wall;
+  LastCheckpoint last = {-1, 0.0, NULL};
+  if (resumed) {
+    last.step = sim->step;
+    last.time = sim->time;
+    last.path = g_build_filename(dir, "checkpoint.h5", NULL);
+  }
+  gint64 last_flush = g_get_monotonic_time(), last_progress = 0, last_ck_wall = last_flush;
+#define SNAPSHOT()                                                                                 \
+  do {                                                                                             \
+    ok = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &e);                            \
+    rs->snapshot_at = sim->step;                                                                   \
+    double t_ = sim->time;                                                                         \
+    gint64 n_ = sim->balls.n;                                                                      \
+    g_array_append_val(rs->snap_time, t_);                                                         \
+    g_array_append_val(rs->snap_balls, n_);                                                        \
+  } while (0)
+  if (ok && !resumed && schedule_due(&hist, 0, 0.0, sim->dt)) {
     ok = hdem_histories_sample(sim, &e);
-    sampled_at = 0;
+    rs->sampled_at = 0;
   }
-  if (ok && schedule_due(&snap, 0, 0.0, sim->dt)) {
-    ok = snapshot_write(sim, res, vtk, xdmf, snapshots++, &e);
-    snapshot_at = 0;
-  }
+  if (ok && !resumed && schedule_due(&snap, 0, 0.0, sim->dt)) SNAPSHOT();
+  gboolean stopped = FALSE;
   gint64 loop_start = g_get_monotonic_time();
   while (ok && !finished(sim, &e)) {
     sim->want_energy = schedule_next_due(&hist, sim->step, sim->time, sim->dt);
     ok = hdem_sim_step(sim, &e);
     if (ok && schedule_due(&hist, sim->step, sim->time, sim->dt)) {
       ok = hdem_histories_sample(sim, &e);
-      sampled_at = sim->step;
+      rs->sampled_at = sim->step;
     }
-    if (ok && schedule_due(&snap, sim->step, sim->time, sim->dt)) {
-      ok = snapshot_write(sim, res, vtk, xdmf, snapshots++, &e);
-      snapshot_at = sim->step;
-    }
+    if (ok && schedule_due(&snap, sim->step, sim->time, sim->dt)) SNAPSHOT();
     gint64 now = g_get_monotonic_time();
+    gboolean ck_due = schedule_due(&ck, sim->step, sim->time, sim->dt);
+    if (!isnan(ck_wall) && (double)(now - last_ck_wall) >= ck_wall * G_USEC_PER_SEC) ck_due = TRUE;
+    if (ok && ck_due) {
+      ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
+      last_ck_wall = last_flush = now;
+    }
     if (ok && now - last_flush > 2 * G_USEC_PER_SEC) {
       ok = hdem_histories_flush(sim, res, &e);
       last_flush = now;
@@ -277,16 +406,43 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
       progress(sim, (double)start, FALSE);
       last_progress = now;
     }
+    if (ok && stop_wanted(sim)) {
+      stopped = TRUE;
+      break;
+    }
   }
+#undef SNAPSHOT
   sim->loop_time = (g_get_monotonic_time() - loop_start) / 1e6;
-  if (e == NULL && ok && sampled_at != sim->step) ok = hdem_histories_sample(sim, &e);
+  if (stopped && last.step != sim->step) /* the state at the stop, to resume from */
+    ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
+  if (stopped && !sim->stop_reason) /* after the checkpoint: the resumed run has none */
+    sim->stop_reason =
+        g_strdup(stop_at_step >= 0 && sim->step >= stop_at_step ? "--stop-at-step reached"
+                 : stop_signal == SIGTERM                       ? "SIGTERM"
+                                                                : "SIGINT");
+  if (e && last.step >= 0) {
+    char *msg = g_strdup_printf("%s (the last good checkpoint is %s, step %" G_GINT64_FORMAT
+                                ", t = %g s: hempdem run --resume %s continues from it)",
+                                e->message, last.path, last.step, last.time, dir);
+    g_free(e->message);
+    e->message = msg;
+  }
+  if (e == NULL && ok && !stopped && rs->sampled_at != sim->step)
+    ok = hdem_histories_sample(sim, &e);
   if (show_progress) progress(sim, (double)start, TRUE);
   gboolean run_ok = ok && e == NULL;
   const HdemMachineClass *mc = sim->machine_cls;
-  if (run_ok && mc->summarize && mc->summarize(sim->machine, sim) != HDEM_OK) {
+  HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "summarize");
+  int summarized = run_ok && mc->summarize ? mc->summarize(sim->machine, sim) : HDEM_OK;
+  hdem_crash_leave(saved);
+  if (summarized != HDEM_OK) {
     GError *se = hdem_sim_take_error(sim, "summarize");
-    hdem_propagate_prefixed(&e, se, "machine %s, summarize: ", mc->name);
-    run_ok = FALSE;
+    if (stopped) { /* results of a protocol cut short may not exist: none then */
+      g_error_free(se);
+    } else {
+      hdem_propagate_prefixed(&e, se, "machine %s, summarize: ", mc->name);
+      run_ok = FALSE;
+    }
   }
   hdem_outflow_summarize(sim); /* what passed, also when the run failed on the way */
   if (sim->worst_overlap_ratio > sim->max_overlap_warn)
@@ -298,9 +454,11 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   /* whatever happened, keep what was measured */
   GError *fe = NULL;
   if (res) {
-    gboolean flushed = hdem_histories_flush(sim, res, &fe) &&
-                       (!run_ok || snapshot_at == sim->step ||
-                        snapshot_write(sim, res, vtk, xdmf, snapshots++, &fe));
+    gboolean flushed = hdem_histories_flush(sim, res, &fe);
+    if (flushed && run_ok && !stopped && rs->snapshot_at != sim->step) {
+      flushed = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &fe);
+      rs->snapshot_at = sim->step;
+    }
     flushed = flushed && hdem_breakage_write(sim, res, &fe);
     flushed = flushed && hdem_outflow_write(sim, res, &fe);
     for (guint k = 0; flushed && k < sim->results->len; k++) {
@@ -313,7 +471,8 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
   }
   hdem_vtk_free(vtk);
   hdem_xdmf_free(xdmf);
-  const char *status = e ? "failed" : "completed";
+  const char *status = e ? "failed" : stopped ? "stopped" : "completed";
+  if (stopped) run_stopped = TRUE;
   double wall = (g_get_monotonic_time() - start) / 1e6;
   if (g_file_test(dir, G_FILE_TEST_IS_DIR) &&
       !write_summary(sim, dir, status, e ? e->message : NULL, wall, &fe)) {
@@ -325,6 +484,9 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, char **error_out)
     *error_out = g_strdup(e->message);
     g_error_free(e);
   }
+  g_free(last.path);
+  g_array_free(own.snap_time, TRUE);
+  g_array_free(own.snap_balls, TRUE);
   return status;
 }
 
@@ -353,7 +515,7 @@ run_member(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMe
     g_error_free(e);
     return "failed";
   }
-  const char *status = run_sim(sim, dir, show_progress, error);
+  const char *status = run_sim(sim, dir, show_progress, NULL, error);
   if (*error)
     g_printerr("hempdem: %s: run failed: %s\n", dir, *error);
   else if (!opt->quiet)
@@ -381,13 +543,14 @@ collect_child(HdemSweep *sweep, const HdemSweepMember *mem, const char *dir, int
   const char *status = "failed";
   char *error = NULL;
   if (text && g_str_has_prefix(text, "completed")) status = "completed";
+  if (text && g_str_has_prefix(text, "stopped")) status = "stopped";
   if (text && strchr(text, '\n') && strchr(text, '\n')[1]) error = g_strdup(strchr(text, '\n') + 1);
   if (!text)
     error = g_strdup_printf("the process of this member ended without a status (wait status %d)",
                             wait_status);
   GArray *results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
   char *h5 = g_build_filename(dir, "results.h5", NULL);
-  if (strcmp(status, "completed") == 0) hdem_results_read_summary(h5, add_result, results, NULL);
+  if (strcmp(status, "failed") != 0) hdem_results_read_summary(h5, add_result, results, NULL);
   g_free(h5);
   char *leaf = g_path_get_basename(dir);
   hdem_sweep_add_results(sweep, mem, leaf, status, error, results);
@@ -415,6 +578,14 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
     gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
     for (guint m = 0; m < n; m++) {
       const HdemSweepMember *mem = g_ptr_array_index(members, m);
+      if (stop_signal) { /* stopped: the members after it do not start */
+        char *leaf = g_path_get_basename(dirs[m]);
+        hdem_sweep_add(sweep, mem, n > 1 ? leaf : ".", "not started", NULL, NULL);
+        g_free(leaf);
+        ok = FALSE;
+        run_stopped = TRUE;
+        continue;
+      }
       char *dir = g_strdup(dirs[m]), *error = NULL;
       if (!opt->quiet && n > 1) g_printerr("hempdem: member %u of %u -> %s\n", m + 1, n, dir);
       HdemSim *sim = NULL;
@@ -433,13 +604,28 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
   int per_job = MAX(1, hdem_default_threads() / jobs);
   GPid *pids = g_new0(GPid, n);
   guint next = 0, running = 0, done = 0;
+  gboolean forwarded = FALSE;
+  install_signals(FALSE); /* waitpid returns on a signal */
   int *wait_status = g_new0(int, n);
   fflush(NULL);
   while (done < n) {
     while (running < (guint)jobs && next < n) {
       char *dir = g_strdup(dirs[next]);
+      if (stop_signal) { /* stopped: no new members */
+        pids[next] = 0;
+        wait_status[next] = -2;
+        done++;
+        next++;
+        g_free(dir);
+        continue;
+      }
       pid_t pid = fork();
       if (pid == 0) {
+        /* its own process group: a terminal's Ctrl-C reaches the parent, which passes
+         * the stop on once (a second signal would kill the member) */
+        setpgid(0, 0);
+        for (int k = 0; k < 256; k++) child_pids[k] = 0; /* the parent's list, not ours */
+        install_signals(TRUE);
         hdem_set_default_threads(per_job);
         char *error = NULL;
         HdemSim *sim = NULL;
@@ -451,7 +637,9 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
         char *path = g_build_filename(dir, ".status", NULL);
         char *text = g_strdup_printf("%s\n%s", status, error ? error : "");
         g_file_set_contents(path, text, -1, NULL);
-        _exit(strcmp(status, "completed") == 0 ? 0 : 1);
+        _exit(strcmp(status, "completed") == 0 ? 0
+              : strcmp(status, "stopped") == 0 ? stop_exit_code()
+                                               : 1);
       }
       if (pid < 0) {
         g_printerr("hempdem: cannot start a process for member %u: %s\n", next, g_strerror(errno));
@@ -460,15 +648,35 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
         done++;
       } else {
         pids[next] = pid;
+        for (int k = 0; k < 256; k++)
+          if (child_pids[k] == 0) {
+            child_pids[k] = pid;
+            break;
+          }
         running++;
         if (!opt->quiet) g_printerr("hempdem: member %u of %u started -> %s\n", next + 1, n, dir);
       }
       g_free(dir);
       next++;
     }
+    if (stop_signal && !forwarded) {
+      forwarded = TRUE;
+      for (guint m = 0; m < next; m++)
+        if (pids[m] > 0) kill(pids[m], stop_signal);
+    }
     int st = 0;
     pid_t pid = waitpid(-1, &st, 0);
+    if (pid < 0 && errno == EINTR) {
+      if (stop_signal && !forwarded) { /* pass the stop on to the running members, once */
+        forwarded = TRUE;
+        for (guint m = 0; m < next; m++)
+          if (pids[m] > 0) kill(pids[m], stop_signal);
+      }
+      continue;
+    }
     if (pid < 0) break;
+    for (int k = 0; k < 256; k++)
+      if (child_pids[k] == pid) child_pids[k] = 0;
     for (guint m = 0; m < next; m++)
       if (pids[m] == pid) {
         wait_status[m] = st;
@@ -477,12 +685,29 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
         done++;
         if (!opt->quiet)
           g_printerr("hempdem: member %u of %u %s\n", m + 1, n,
-                     WIFEXITED(st) && WEXITSTATUS(st) == 0 ? "completed" : "failed");
+                     WIFEXITED(st) && WEXITSTATUS(st) == 0 ? "completed"
+                     : WIFEXITED(st) && (WEXITSTATUS(st) == HDEM_EXIT_SIGINT ||
+                                         WEXITSTATUS(st) == HDEM_EXIT_SIGTERM)
+                         ? "stopped"
+                         : "failed");
       }
   }
   for (guint m = 0; m < n; m++) {
     char *dir = g_strdup(dirs[m]);
+    if (wait_status[m] == -2) { /* never started: the run was stopped */
+      char *leaf = g_path_get_basename(dir);
+      hdem_sweep_add(sweep, g_ptr_array_index(members, m), leaf, "not started", NULL, NULL);
+      g_free(leaf);
+      ok = FALSE;
+      run_stopped = TRUE;
+      g_free(dir);
+      continue;
+    }
     collect_child(sweep, g_ptr_array_index(members, m), dir, wait_status[m]);
+    int st = wait_status[m];
+    if (WIFEXITED(st) &&
+        (WEXITSTATUS(st) == HDEM_EXIT_SIGINT || WEXITSTATUS(st) == HDEM_EXIT_SIGTERM))
+      run_stopped = TRUE;
     ok &= !(WIFEXITED(wait_status[m]) && WEXITSTATUS(wait_status[m]) == 0) ? FALSE : TRUE;
     g_free(dir);
   }
@@ -640,9 +865,13 @@ static gboolean
 finish_sweep(const HdemRunOptions *opt, const HdemRegistry *reg, HdemSweep *sweep, const char *base,
              const char *name, const HdemMachineClass *machine, gboolean ok)
 {
-  if (machine && machine->analyze) {
+  if (machine && machine->analyze && !run_stopped) {
     HdemSim *ctx = hdem_sim_new(NULL, opt->config_path, reg, hdem_host());
-    if (machine->analyze(ctx, sweep) != HDEM_OK) {
+    const HdemClass *cls = hdem_registry_find(reg, HDEM_CLASS_MACHINE, machine->name, NULL);
+    HdemCrashFrame saved = hdem_crash_enter(cls ? cls->plugin : NULL, "analyze");
+    int analyzed = machine->analyze(ctx, sweep);
+    hdem_crash_leave(saved);
+    if (analyzed != HDEM_OK) {
       GError *ae = hdem_sim_take_error(ctx, "analyze");
       g_printerr("hempdem: machine %s, analyze: %s\n", machine->name, ae->message);
       g_error_free(ae);
@@ -651,7 +880,10 @@ finish_sweep(const HdemRunOptions *opt, const HdemRegistry *reg, HdemSweep *swee
     hdem_sim_free(ctx);
   }
   HdemJson *j = hdem_json_new();
-  hdem_sweep_write(j, sweep, name, machine ? machine->name : NULL, ok ? "completed" : "failed");
+  hdem_sweep_write(j, sweep, name, machine ? machine->name : NULL,
+                   run_stopped ? "stopped"
+                   : ok        ? "completed"
+                               : "failed");
   char *text = hdem_json_finish(j);
   char *path = g_build_filename(base, "summary.json", NULL);
   GError *e = NULL;
@@ -668,6 +900,9 @@ finish_sweep(const HdemRunOptions *opt, const HdemRegistry *reg, HdemSweep *swee
 int
 hdem_cmd_run(const HdemRunOptions *opt)
 {
+  if (opt->resume_dir) return hdem_cmd_resume(opt);
+  install_signals(TRUE);
+  stop_at_step = opt->stop_at_step > 0 ? opt->stop_at_step : -1;
   Prepared p;
   if (!prepare(opt, &p)) return HDEM_EXIT_INPUT;
   char *base, *name;
@@ -688,7 +923,76 @@ hdem_cmd_run(const HdemRunOptions *opt)
   g_free(base);
   g_free(name);
   prepared_clear(&p);
+  if (run_stopped) return stop_exit_code();
   return ok ? HDEM_EXIT_OK : HDEM_EXIT_FAILED;
+}
+
+int
+hdem_cmd_resume(const HdemRunOptions *opt)
+{
+  install_signals(TRUE);
+  stop_at_step = opt->stop_at_step > 0 ? opt->stop_at_step : -1;
+  const char *dir = opt->resume_dir;
+  char *ck = g_build_filename(dir, "checkpoint.h5", NULL);
+  char *summary = g_build_filename(dir, "summary.json", NULL), *text = NULL;
+  GError *e = NULL;
+  char *yaml = NULL, *config_path = NULL;
+  gint64 step = 0;
+  double time = 0;
+  int code = HDEM_EXIT_INPUT;
+  if (g_file_get_contents(summary, &text, NULL, NULL) &&
+      strstr(text, "\"status\": \"completed\"")) {
+    g_printerr("hempdem: %s: this run completed already (summary.json): nothing to resume\n", dir);
+    goto out;
+  }
+  if (!hdem_checkpoint_info(ck, &yaml, &config_path, &step, &time, &e)) {
+    char *member = g_build_filename(dir, "000", "checkpoint.h5", NULL);
+    if (g_file_test(member, G_FILE_TEST_EXISTS))
+      g_printerr("hempdem: %s is a sweep: resume each member by its directory, e.g. "
+                 "hempdem run --resume %s%s000\n",
+                 dir, dir, G_DIR_SEPARATOR_S);
+    else
+      g_printerr("hempdem: %s\n", e->message);
+    g_free(member);
+    goto out;
+  }
+  HdemNode *root = hdem_config_load_string(yaml, config_path, &e);
+  HdemRegistry *reg = root ? hdem_registry_for(root, config_path, opt->plugin_path, &e) : NULL;
+  HdemSim *sim = reg ? hdem_experiment_setup(root, config_path, reg, TRUE, &e) : NULL;
+  if (!reg) hdem_node_free(root);
+  HdemRunState rs;
+  run_state_init(&rs);
+  if (sim && hdem_checkpoint_restore(sim, &rs, ck, &e)) {
+    if (!opt->quiet)
+      g_printerr("hempdem: %s: resuming from step %" G_GINT64_FORMAT ", t = %g s\n", dir, step,
+                 time);
+    char *error = NULL;
+    gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
+    const char *status = run_sim(sim, dir, show_progress, &rs, &error);
+    if (error)
+      g_printerr("hempdem: %s: run failed: %s\n", dir, error);
+    else if (!opt->quiet)
+      g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
+                 sim->step, sim->time, dir);
+    code = strcmp(status, "completed") == 0 ? HDEM_EXIT_OK
+           : strcmp(status, "stopped") == 0 ? stop_exit_code()
+                                            : HDEM_EXIT_FAILED;
+    g_free(error);
+  } else if (e) {
+    g_printerr("hempdem: %s: cannot resume: %s\n", dir, e->message);
+  }
+  g_array_free(rs.snap_time, TRUE);
+  g_array_free(rs.snap_balls, TRUE);
+  hdem_sim_free(sim);
+  hdem_registry_free(reg);
+out:
+  g_clear_error(&e);
+  g_free(yaml);
+  g_free(config_path);
+  g_free(text);
+  g_free(summary);
+  g_free(ck);
+  return code;
 }
 
 int

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "crash.h"
 #include "schema.h"
 
 static HdemHistory *
@@ -162,6 +163,7 @@ hdem_histories_setup(HdemSim *sim, const HdemNode *list, GError **error)
 gboolean
 hdem_histories_sample(HdemSim *sim, GError **error)
 {
+  hdem_escape_check(sim); /* summary.json warns about balls that left the domain */
   const HdemQuantity *cached = NULL;
   gint64 cached_select = -2;
   double value[3] = {0, 0, 0};
@@ -169,7 +171,10 @@ hdem_histories_sample(HdemSim *sim, GError **error)
     HdemHistory *h = g_ptr_array_index(sim->histories, k);
     /* the three series of one vector share one evaluation */
     if (h->q != cached || h->select != cached_select) {
-      if (h->q->fn(h->q->data, sim, h->select, value) != HDEM_OK) {
+      HdemCrashFrame saved = hdem_crash_enter(h->q->plugin, "quantity");
+      int rc = h->q->fn(h->q->data, sim, h->select, value);
+      hdem_crash_leave(saved);
+      if (rc != HDEM_OK) {
         GError *e = hdem_sim_take_error(sim, "quantity");
         hdem_propagate_prefixed(error, e, "quantity %s: ", h->q->name);
         return FALSE;

@@ -2,6 +2,7 @@
  * and the velocity-Verlet loop with PFC local damping (DESIGN 4). */
 #include "sim.h"
 
+#include "crash.h"
 #include "geometry.h"
 #include "threads.h"
 
@@ -13,7 +14,11 @@ static void
 model_free(gpointer data)
 {
   HdemModel *m = data;
-  if (m->self && m->cls->destroy) m->cls->destroy(m->self);
+  if (m->self && m->cls->destroy) {
+    HdemCrashFrame saved = hdem_crash_enter(m->plugin, "destroy");
+    m->cls->destroy(m->self);
+    hdem_crash_leave(saved);
+  }
   if (m->params && m->cls->params) hdem_params_clear(m->cls->params, m->params);
   g_free(m->params);
   g_free(m->label);
@@ -83,6 +88,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
   hdem_outflow_init(sim);
+  hdem_escape_init(&sim->escape);
   return sim;
 }
 
@@ -90,7 +96,11 @@ void
 hdem_sim_free(HdemSim *sim)
 {
   if (!sim) return;
-  if (sim->machine && sim->machine_cls->destroy) sim->machine_cls->destroy(sim->machine);
+  if (sim->machine && sim->machine_cls->destroy) {
+    HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "destroy");
+    sim->machine_cls->destroy(sim->machine);
+    hdem_crash_leave(saved);
+  }
   if (sim->machine_params && sim->machine_cls->params)
     hdem_params_clear(sim->machine_cls->params, sim->machine_params);
   g_free(sim->machine_params);
@@ -270,9 +280,12 @@ hdem_sim_prepare_models(HdemSim *sim, GError **error)
   for (guint m = 0; m < sim->n_contact_models; m++) {
     HdemModel *model = g_ptr_array_index(sim->models, m);
     if (model->pairs->len == model->n_prepared) continue;
-    if (model->cls->prepare &&
-        model->cls->prepare(model->self, sim, model->pairs->len,
-                            (const HdemMaterialPair *)model->pairs->data) != HDEM_OK) {
+    HdemCrashFrame saved = hdem_crash_enter(model->plugin, "prepare");
+    int rc = model->cls->prepare ? model->cls->prepare(model->self, sim, model->pairs->len,
+                                                       (const HdemMaterialPair *)model->pairs->data)
+                                 : HDEM_OK;
+    hdem_crash_leave(saved);
+    if (rc != HDEM_OK) {
       GError *e = hdem_sim_take_error(sim, "prepare");
       hdem_propagate_prefixed(error, e, "%s: ", model->label);
       return FALSE;
@@ -472,7 +485,11 @@ report_non_finite(HdemSim *sim, GError **error)
 static gboolean
 hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **error)
 {
-  if (!fn || fn(sim->machine, sim) == HDEM_OK) return TRUE;
+  if (!fn) return TRUE;
+  HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, name);
+  int rc = fn(sim->machine, sim);
+  hdem_crash_leave(saved);
+  if (rc == HDEM_OK) return TRUE;
   GError *e = hdem_sim_take_error(sim, name);
   hdem_propagate_prefixed(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
                           sim->machine_cls->name, name, sim->step);

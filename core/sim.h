@@ -10,6 +10,7 @@
 #include "bonds.h"
 #include "clumps.h"
 #include "config.h"
+#include "escape.h"
 #include "materials.h"
 #include "neighbor.h"
 #include "outflow.h"
@@ -47,6 +48,7 @@ typedef struct {
 /* One contact-model instance: a `contacts:` entry or a `bonds:` type. */
 typedef struct {
   const HdemContactModelClass *cls;
+  const HdemPlugin *plugin;        /* that registered cls (crash reports), or NULL */
   void *self;                      /* what create() returned */
   void *params;                    /* the filled params struct (owned) */
   char *label;                     /* "contacts[0] (linear)", for messages */
@@ -80,6 +82,7 @@ typedef struct {
   guint32 flags; /* HDEM_QUANTITY_* */
   HdemQuantityFn fn;
   void *data;
+  const HdemPlugin *plugin; /* whose code fn is (crash reports); NULL: the engine's */
 } HdemQuantity;
 
 /* One recorded series: /histories/<name>. */
@@ -106,11 +109,13 @@ typedef enum { HDEM_DT_FIXED, HDEM_DT_AUTO } HdemDtMode;
 /* `output:` of the experiment file. Intervals: > 0 seconds, < 0 minus a
  * step count, NAN never. */
 typedef struct {
-  char *dir;             /* output directory */
-  double history_every;  /* sampling interval of histories */
-  double snapshot_every; /* interval of particle snapshots */
-  gboolean vtk;          /* also VTK XML files (vtk.h) at each snapshot */
-  gboolean xdmf;         /* keep results.xdmf (xdmf.h) up to date */
+  char *dir;               /* output directory */
+  double history_every;    /* sampling interval of histories */
+  double snapshot_every;   /* interval of particle snapshots */
+  gboolean vtk;            /* also VTK XML files (vtk.h) at each snapshot */
+  gboolean xdmf;           /* keep results.xdmf (xdmf.h) up to date */
+  double checkpoint_every; /* interval of checkpoint.h5 (steps or s as above), NAN never */
+  double checkpoint_wall;  /* wall-clock interval of checkpoint.h5 (s), NAN never */
 } HdemOutputSettings;
 
 struct HdemSim {
@@ -165,6 +170,7 @@ struct HdemSim {
 
   /* machine */
   const HdemMachineClass *machine_cls;
+  const HdemPlugin *machine_plugin; /* that registered machine_cls (crash reports), or NULL */
   void *machine;
   void *machine_params;
 
@@ -215,6 +221,12 @@ struct HdemSim {
     double machine;   /* the machine's hooks */
     double outflow;   /* outlets and the sweep of removed balls */
   } phase;
+
+  /* checkpoint being written or read (checkpoint.c), NULL outside the
+   * machine's save / restore hooks */
+  void *checkpoint;
+
+  HdemEscape escape; /* balls that left the domain (escape.c) */
 
   /* control */
   gboolean stop_requested;

@@ -127,6 +127,9 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_begin_array(j);
   for (guint k = 0; k < sim->warnings->len; k++)
     hdem_json_string(j, g_ptr_array_index(sim->warnings, k));
+  char *escaped = hdem_escape_warning(sim);
+  if (escaped) hdem_json_string(j, escaped);
+  g_free(escaped);
   hdem_json_end_array(j);
   hdem_json_end_object(j);
 }

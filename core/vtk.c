@@ -470,6 +470,19 @@ hdem_vtk_write(HdemVtk *vtk, HdemSim *sim, int index, GError **error)
 }
 
 void
+hdem_vtk_add_existing(HdemVtk *vtk, int index, double time)
+{
+  Entry e = {index, time, FALSE, FALSE};
+  char *path = file_path(vtk, "bonds", index);
+  e.bonds = g_file_test(path, G_FILE_TEST_EXISTS);
+  g_free(path);
+  path = file_path(vtk, "walls", index);
+  e.walls = g_file_test(path, G_FILE_TEST_EXISTS);
+  g_free(path);
+  g_array_append_val(vtk->entries, e);
+}
+
+void
 hdem_vtk_free(HdemVtk *vtk)
 {
   if (!vtk) return;

@@ -31,6 +31,9 @@ HdemVtk *hdem_vtk_new(const char *dir, GError **error);
 /* Writes the current state of `sim` as snapshot `index` and rewrites the
  * collections. */
 gboolean hdem_vtk_write(HdemVtk *vtk, HdemSim *sim, int index, GError **error);
+/* Lists snapshot `index` (time s), written by an earlier process of the same
+ * run (hempdem run --resume), in the collections from the next write on. */
+void hdem_vtk_add_existing(HdemVtk *vtk, int index, double time);
 /* NULL-safe. */
 void hdem_vtk_free(HdemVtk *vtk);
 

@@ -1,6 +1,18 @@
 subdir('fixtures')
 subdir('plugins')
 
+# A sanitizer build (build-asan, .ci/run): every test fails on the first
+# ASan/UBSan report, leaks included (suppressions: tools/sanitizers/), and the
+# heaviest physics tests run fewer steps (HEMPDEM_TEST_LIGHT, testutil.h).
+if get_option('b_sanitize') != 'none'
+  sanitizer_dir = meson.project_source_root() / 'tools' / 'sanitizers'
+  add_test_setup('sanitize', is_default : true, timeout_multiplier : 2,
+    env : {'ASAN_OPTIONS' : 'detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0',
+           'UBSAN_OPTIONS' : 'print_stacktrace=1:halt_on_error=1',
+           'LSAN_OPTIONS' : 'suppressions=' + sanitizer_dir / 'lsan.supp' + ':print_suppressions=0',
+           'HEMPDEM_TEST_LIGHT' : '1'})
+endif
+
 unit_tests = {
   'units' : 'test-units.c',
   'config' : 'test-config.c',
@@ -49,6 +61,21 @@ test('plot', python3, args : [files('test_plot.py'), hempdem_exe],
   depends : hempdem_exe, timeout : 120, suite : 'cli')
 test('vtk', python3, args : [files('test_vtk.py'), hempdem_exe, test_plugin_dir],
   depends : [hempdem_exe, test_plugin], timeout : 120, suite : 'cli')
+test('fuzz-regressions', python3, args : [files('test_fuzz_regressions.py'), hempdem_exe],
+  depends : hempdem_exe, timeout : 120, suite : 'cli')
+# valgrind memcheck of a short run (not under the sanitizers: they do not mix)
+valgrind = find_program('valgrind', required : false)
+if valgrind.found() and get_option('b_sanitize') == 'none'
+  test('valgrind', python3, args : [files('test_valgrind.py'), valgrind.full_path(), hempdem_exe,
+                                    meson.project_source_root()],
+    depends : hempdem_exe, timeout : 300, suite : 'cli')
+endif
+test('safety', python3, args : [files('test_safety.py'), hempdem_exe],
+  depends : hempdem_exe, timeout : 120, suite : 'cli')
+test('crash', python3, args : [files('test_crash.py'), hempdem_exe, crash_plugin_dir],
+  depends : [hempdem_exe, crash_plugin], timeout : 120, suite : 'cli')
+test('checkpoint', python3, args : [files('test_checkpoint.py'), hempdem_exe, test_plugin_dir],
+  depends : [hempdem_exe, test_plugin], timeout : 300, suite : 'cli')
 
 # docs/config-reference.md is what `hempdem describe --all --markdown` prints
 # (regenerate: ninja -C BUILD config-reference), and each of its core sections
@@ -68,3 +95,7 @@ test('plugin-sdk', python3,
   args : [files('test_plugin_sdk.py'), meson.project_build_root(), meson.project_source_root(),
           meson_prog.full_path()],
   depends : [hempdem_exe], timeout : 300, suite : 'cli')
+
+if get_option('fuzz')
+  subdir('fuzz')
+endif

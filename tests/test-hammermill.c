@@ -85,8 +85,10 @@ mill_sim(double rpm, double spin_time)
 static void
 test_mill(void)
 {
-  HdemSim *sim = mill_sim(2000, 0.03);
-  mill_run(sim, 0.03, 200000, 50);
+  /* light (sanitizer) mode: 12 ms instead of 30 ms of milling */
+  double spin = test_light() ? 0.012 : 0.03;
+  HdemSim *sim = mill_sim(2000, spin);
+  mill_run(sim, spin, 200000, 50);
   double feed = mill_result(sim, "feed_mass"), passed = mill_result(sim, "mass_passed");
   double inside = mill_result(sim, "mass_inside");
   double broken = mill_result(sim, "broken_bonds");
@@ -99,7 +101,7 @@ test_mill(void)
       sim->step);
   g_assert_cmpfloat(mill_result(sim, "segments"), ==, 4);
   g_assert_cmpfloat(broken, >, 0);
-  g_assert_cmpfloat(passed, >, 0);
+  if (!test_light()) g_assert_cmpfloat(passed, >, 0); /* the first pieces pass after ~15 ms */
   g_assert_cmpfloat(passed, <, feed);
   /* what left through the ends (balls pushed through an end plate) is lost, not passed */
   double lost = mill_result(sim, "mass_lost");
@@ -125,8 +127,9 @@ test_speed(void)
 {
   double work[2];
   for (int k = 0; k < 2; k++) {
-    HdemSim *sim = mill_sim(k ? 2000 : 1000, 0.01);
-    mill_run(sim, 0.01, 100000, 100);
+    double spin = test_light() ? 0.004 : 0.01;
+    HdemSim *sim = mill_sim(k ? 2000 : 1000, spin);
+    mill_run(sim, spin, 100000, 100);
     work[k] = mill_result(sim, "rotor_work");
     g_test_message("%d rpm: rotor work %g J, power max %g W", k ? 2000 : 1000, work[k],
                    mill_result(sim, "power_max"));
@@ -140,8 +143,9 @@ test_speed(void)
 static void
 test_rods(void)
 {
-  HdemSim *sim = mill_sim_with(2000, 0.008, 2.2e6, ", hammer_thickness: 5 mm");
-  mill_run(sim, 0.008, 100000, 100);
+  double spin = test_light() ? 0.004 : 0.008;
+  HdemSim *sim = mill_sim_with(2000, spin, 2.2e6, ", hammer_thickness: 5 mm");
+  mill_run(sim, spin, 100000, 100);
   /* 50 mm reach of 5 mm rods at most one diameter apart: ceil(45 / 5) + 1 */
   g_assert_cmpfloat(mill_result(sim, "rods_per_hammer"), ==, 10);
   g_assert_cmpint(sim->walls.bodies->len, ==, 9);
@@ -157,8 +161,9 @@ test_rods(void)
 static void
 test_balance(void)
 {
-  HdemSim *sim = mill_sim_with(2000, 0.01, 1e12, "");
-  mill_run(sim, 0.01, 100000, 100);
+  double spin = test_light() ? 0.004 : 0.01;
+  HdemSim *sim = mill_sim_with(2000, spin, 1e12, "");
+  mill_run(sim, spin, 100000, 100);
   double work = mill_result(sim, "rotor_work"), resid = mill_result(sim, "balance_residual");
   g_test_message("rotor work %g J, contact dissipation %g J, kinetic %+g J, strain %+g J, "
                  "residual %g J",

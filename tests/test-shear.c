@@ -24,7 +24,8 @@ static void
 test_servo(void)
 {
   const double target = 20e3;
-  HdemSim *sim = test_sim(
+  /* light (sanitizer) mode: a quarter of the shear displacement */
+  char *yaml = g_strdup_printf(
       "hempdem: 1\n"
       "seed: 4\n"
       "materials:\n"
@@ -37,7 +38,10 @@ test_servo(void)
       "machine: {plugin: shear_box, params: {diameter: 20 mm, ring_height: 6 mm, material: g,\n"
       "  ring_material: ring, cap_material: cap, radius: 1 mm, porosity: 0.35,\n"
       "  expand_time: 5 ms, settle_time: 5 ms, normal_stress: 20 kPa, hold_time: 2 ms,\n"
-      "  shear_velocity: 50 mm/s, shear_displacement: 1 mm}}\n");
+      "  shear_velocity: 50 mm/s, shear_displacement: %s}}\n",
+      test_light() ? "0.25 mm" : "1 mm");
+  HdemSim *sim = test_sim(yaml);
+  g_free(yaml);
   g_assert_cmpint(sim->balls.n, >, 100);
   gint64 steps = 0;
   while (quantity(sim, "stage") < 3 && steps < 400000) test_step(sim, 1), steps++;
@@ -53,7 +57,7 @@ test_servo(void)
                  " shear steps, worst stress error %.3g %%",
                  steps, shear_steps, 100 * worst);
   g_assert_cmpfloat(quantity(sim, "stage"), ==, 4); /* done */
-  g_assert_cmpfloat(quantity(sim, "shear_displacement"), >=, 1e-3);
+  g_assert_cmpfloat(quantity(sim, "shear_displacement"), >=, test_light() ? 0.25e-3 : 1e-3);
   g_assert_cmpfloat(worst, <, 0.01);
   hdem_sim_free(sim);
 }

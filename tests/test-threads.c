@@ -51,7 +51,7 @@ run(int threads)
   HdemSim *sim = test_sim(yaml);
   g_assert_cmpint(sim->threads, ==, threads);
   sim->want_energy = TRUE;
-  test_step(sim, 600);
+  test_step(sim, test_light() ? 300 : 600); /* light (sanitizer) mode: fewer steps */
   State s = {sim->balls.n, sim->bonds.n, sim->bonds.breaks->len, sim->contacts};
   s.x = g_memdup2(sim->balls.x, sizeof(double[3]) * (gsize)s.n);
   s.v = g_memdup2(sim->balls.v, sizeof(double[3]) * (gsize)s.n);

@@ -214,7 +214,7 @@ class Help(unittest.TestCase):
                      "HEMPDEM_PLUGIN_PATH", "See also:", "Report bugs"):
             self.assertIn(part, r.stdout)
         self.check_exit_status(r.stdout, "hempdem --help")
-        self.assertEqual(set(exit_codes()), {0, 1, 2})
+        self.assertEqual(set(exit_codes()), {0, 1, 2, 130, 143})
         self.assertEqual(self.run_hempdem("-h").stdout, r.stdout)
         r = self.run_hempdem()
         self.assertEqual(r.returncode, 2)

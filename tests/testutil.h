@@ -41,6 +41,17 @@ test_step(HdemSim *sim, gint64 n)
   }
 }
 
+/* TRUE under $HEMPDEM_TEST_LIGHT (set by the sanitizer test setup, see
+ * tests/meson.build): the heaviest physics tests then simulate a shorter
+ * time, keep every code path and every bookkeeping check, and assert only
+ * the physics that the shorter time still reaches. */
+static inline gboolean
+test_light(void)
+{
+  const char *s = g_getenv("HEMPDEM_TEST_LIGHT");
+  return s && *s && g_strcmp0(s, "0") != 0;
+}
+
 /* Relative difference |a - b| / |b|. */
 static inline double
 rel(double a, double b)

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "crash.h"
 #include "describe.h"
 #include "help.h"
 #include "host.h"
@@ -46,6 +47,10 @@ static const char *usage_text =
     "                          threads / N threads (default: as many as cores)\n"
     "  -q, --quiet             no progress bar or messages\n"
     "\n"
+    "Options of run only:\n"
+    "      --resume DIR        continue the stopped run in DIR from its checkpoint\n"
+    "      --stop-at-step N    stop after step N as on Ctrl-C (checkpoint, exit 130)\n"
+    "\n"
     "'hempdem COMMAND --help' describes one command.\n"
     "\n"
     "Environment:\n"
@@ -56,6 +61,8 @@ static const char *usage_text =
     "Files:\n"
     "  OUT/summary.json and OUT/results.h5, OUT = output.dir or --out; a sweep\n"
     "  writes one sub-directory per member, a calibration one per trial.\n"
+    "  OUT/checkpoint.h5 (output.checkpoint_every, and at every stop) is what\n"
+    "  'hempdem run --resume OUT' continues from.\n"
     "\n";
 
 /* The end of every --help: exit status, see also, bugs (help.h). */
@@ -67,6 +74,9 @@ const char hdem_help_footer[] =
     "     a calibration did not converge\n"
     "  2  bad command line, experiment file, plugin or results file; nothing was\n"
     "     run\n"
+    "  130  run: stopped by SIGINT (Ctrl-C) or --stop-at-step; checkpoint.h5 and\n"
+    "     summary.json (\"stopped\") written, 'hempdem run --resume DIR' continues\n"
+    "  143  run: stopped by SIGTERM, as for 130\n"
     "\n"
     "See also: docs/user-guide.md (writing an experiment), docs/config-reference.md\n"
     "(every key, or 'hempdem describe --all'), the hempdem(1) manual page.\n"
@@ -88,6 +98,15 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
 {
   gboolean quiet = FALSE, help = FALSE;
   int threads = 0;
+  gint64 stop_at = 0;
+  char *resume = NULL; /* --resume DIR, owned by opt->resume_dir */
+  gboolean is_run = strcmp(command, "run") == 0;
+  GOptionEntry run_entries[] = {
+      {"resume", 0, 0, G_OPTION_ARG_FILENAME, &resume,
+       "continue the stopped run in DIR from DIR/checkpoint.h5 (no CONFIG.yaml)", "DIR"},
+      {"stop-at-step", 0, 0, G_OPTION_ARG_INT64, &stop_at,
+       "stop after step N as on Ctrl-C: checkpoint, summary.json \"stopped\", exit 130", "N"},
+      {NULL}};
   GOptionEntry entries[] = {
       {"set", 0, 0, G_OPTION_ARG_STRING_ARRAY, sets_out,
        "override a config value by its dotted path; VALUE is YAML (repeatable)", "PATH=VALUE"},
@@ -101,7 +120,7 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
        "sweep members run at once as separate processes (default: as many as cores)", "N"},
       {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "no progress bar or messages", NULL},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("CONFIG.yaml");
+  GOptionContext *ctx = g_option_context_new(is_run ? "CONFIG.yaml | --resume DIR" : "CONFIG.yaml");
   setup_command_help(
       ctx,
       strcmp(command, "run") == 0
@@ -112,6 +131,7 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
             "member, the plugins and their parameters, and the machine's scene (walls,\n"
             "balls) and first time step. Problems are reported as FILE:LINE:COL: error: ...",
       entries, &help);
+  if (is_run) g_option_context_add_main_entries(ctx, run_entries, NULL);
   GError *e = NULL;
   gboolean ok = g_option_context_parse(ctx, argc, argv, &e);
   if (ok && help) {
@@ -125,12 +145,23 @@ parse_run_options(int *argc, char ***argv, const char *command, HdemRunOptions *
     g_error_free(e);
     return HDEM_EXIT_INPUT;
   }
-  if (*argc != 2) {
+  opt->resume_dir = resume;
+  if (opt->resume_dir && (*argc != 1 || *sets_out)) {
+    g_printerr("hempdem run: --resume DIR takes no experiment file and no --set: the experiment "
+               "is the one stored in DIR/checkpoint.h5 (see hempdem run --help)\n");
+    return HDEM_EXIT_INPUT;
+  }
+  if (stop_at < 0) {
+    g_printerr("hempdem run: --stop-at-step must be >= 1\n");
+    return HDEM_EXIT_INPUT;
+  }
+  opt->stop_at_step = stop_at;
+  if (*argc != 2 && !opt->resume_dir) {
     g_printerr("hempdem %s: give exactly one experiment file (see hempdem %s --help)\n", command,
                command);
     return HDEM_EXIT_INPUT;
   }
-  opt->config_path = (*argv)[1];
+  opt->config_path = opt->resume_dir ? opt->resume_dir : (*argv)[1];
   opt->sets = *sets_out;
   opt->out_dir = *out_out;
   opt->plugin_path = *plugin_path_out;
@@ -152,6 +183,7 @@ cmd_run_or_check(int argc, char **argv, gboolean run)
       parse_run_options(&argc, &argv, run ? "run" : "check", &opt, &plugin_path, &out, &sets);
   if (code == HDEM_EXIT_OK) code = run ? hdem_cmd_run(&opt) : hdem_cmd_check(&opt);
   if (code < 0) code = HDEM_EXIT_OK; /* --help */
+  g_free((char *)opt.resume_dir);
   g_free(plugin_path);
   g_free(out);
   g_strfreev(sets);
@@ -217,6 +249,7 @@ cmd_list_or_describe(int argc, char **argv, gboolean describe)
 int
 main(int argc, char **argv)
 {
+  hdem_crash_install(); /* a crash names the plugin and hook that ran (crash.h) */
   if (argc < 2) {
     fputs("Usage: hempdem COMMAND [OPTION]... [ARGUMENT]...\n"
           "Try 'hempdem --help' for more information.\n",

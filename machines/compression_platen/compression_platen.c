@@ -300,6 +300,38 @@ compression_platen_destroy(void *data)
   host->free(data);
 }
 
+/* Checkpoints (ABI 1.2): the struct as a blob (the parameters are the
+ * resumed run's own), the stop reason by number. */
+static const char *const platen_stop_reasons[] = {
+    NULL, "first peak confirmed: the force fell by drop_fraction after a break",
+    "max_displacement reached"};
+
+static int
+compression_platen_save(void *data, HdemSim *sim)
+{
+  Platen *self = data;
+  int64_t reason = 0;
+  for (int64_t k = 1; k < 3; k++)
+    if (self->stop_reason && strcmp(self->stop_reason, platen_stop_reasons[k]) == 0) reason = k;
+  if (host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof *self, self) != HDEM_OK)
+    return HDEM_ERROR;
+  return host->checkpoint_put(sim, "stop_reason", HDEM_CHECKPOINT_INT64, 1, &reason);
+}
+
+static int
+compression_platen_restore(void *data, HdemSim *sim)
+{
+  Platen *self = data, saved;
+  int64_t reason = 0;
+  if (host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof saved, &saved) != HDEM_OK ||
+      host->checkpoint_get(sim, "stop_reason", HDEM_CHECKPOINT_INT64, 1, &reason) != HDEM_OK)
+    return HDEM_ERROR;
+  saved.p = self->p;
+  saved.stop_reason = reason > 0 && reason < 3 ? platen_stop_reasons[reason] : NULL;
+  *self = saved;
+  return HDEM_OK;
+}
+
 static const HdemMachineClass compression_platen_class = {
     .struct_size = sizeof(HdemMachineClass),
     .name = "compression_platen",
@@ -312,6 +344,8 @@ static const HdemMachineClass compression_platen_class = {
     .finished = compression_platen_finished,
     .summarize = compression_platen_summarize,
     .destroy = compression_platen_destroy,
+    .save = compression_platen_save,
+    .restore = compression_platen_restore,
 };
 
 static int

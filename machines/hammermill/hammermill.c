@@ -967,6 +967,29 @@ hammermill_destroy(void *data)
   host->free(data);
 }
 
+/* Checkpoints (ABI 1.2): the struct as a blob; the parameters and the
+ * quantities' references (pointers) are the resumed run's own. */
+static int
+hammermill_save(void *data, HdemSim *sim)
+{
+  return host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof(Hammermill), data);
+}
+
+static int
+hammermill_restore(void *data, HdemSim *sim)
+{
+  Hammermill *self = data;
+  Hammermill *saved = host->alloc(sizeof *saved);
+  int r = host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof *saved, saved);
+  if (r == HDEM_OK) {
+    saved->p = self->p;
+    memcpy(saved->refs, self->refs, sizeof saved->refs);
+    *self = *saved;
+  }
+  host->free(saved);
+  return r;
+}
+
 static const HdemMachineClass hammermill_class = {
     .struct_size = sizeof(HdemMachineClass),
     .name = "hammermill",
@@ -981,6 +1004,8 @@ static const HdemMachineClass hammermill_class = {
     .summarize = hammermill_summarize,
     .analyze = hammermill_analyze,
     .destroy = hammermill_destroy,
+    .save = hammermill_save,
+    .restore = hammermill_restore,
 };
 
 static int

@@ -574,6 +574,29 @@ scene_pre_step(void *data, HdemSim *sim)
   return HDEM_OK;
 }
 
+/* Checkpoints (ABI 1.2): which clump releases happened. */
+static int
+scene_save(void *data, HdemSim *sim)
+{
+  Scene *self = data;
+  int64_t *done = host->alloc((self->n_release + 1) * sizeof *done);
+  for (size_t k = 0; k < self->n_release; k++) done[k] = self->release[k].done;
+  int r = host->checkpoint_put(sim, "release_done", HDEM_CHECKPOINT_INT64, self->n_release, done);
+  host->free(done);
+  return r;
+}
+
+static int
+scene_restore(void *data, HdemSim *sim)
+{
+  Scene *self = data;
+  int64_t *done = host->alloc((self->n_release + 1) * sizeof *done);
+  int r = host->checkpoint_get(sim, "release_done", HDEM_CHECKPOINT_INT64, self->n_release, done);
+  for (size_t k = 0; r == HDEM_OK && k < self->n_release; k++) self->release[k].done = (int)done[k];
+  host->free(done);
+  return r;
+}
+
 static void
 scene_destroy(void *data)
 {
@@ -592,6 +615,8 @@ static const HdemMachineClass scene_class = {
     .create = scene_create,
     .pre_step = scene_pre_step,
     .destroy = scene_destroy,
+    .save = scene_save,
+    .restore = scene_restore,
 };
 
 static int

@@ -578,6 +578,34 @@ box_analyze(HdemSim *ctx, const HdemSweep *sweep)
   return HDEM_OK;
 }
 
+/* Checkpoints (ABI 1.2): the struct as a blob (the stage and the servo
+ * state with it; the pointers are the resumed run's), the shear-curve bins
+ * as an array. */
+static int
+box_save(void *data, HdemSim *sim)
+{
+  Box *b = data;
+  if (host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof *b, b) != HDEM_OK)
+    return HDEM_ERROR;
+  return host->checkpoint_put(sim, "bins", HDEM_CHECKPOINT_DOUBLE, 3 * (size_t)b->n_bins,
+                              b->bin_sum);
+}
+
+static int
+box_restore(void *data, HdemSim *sim)
+{
+  Box *b = data, saved;
+  if (host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof saved, &saved) != HDEM_OK)
+    return HDEM_ERROR;
+  if (saved.n_bins != b->n_bins) return host->error(sim, "the checkpoint's shear curve differs");
+  saved.bin_sum = b->bin_sum;
+  saved.bin_sum2 = b->bin_sum2;
+  saved.bin_n = b->bin_n;
+  *b = saved;
+  return host->checkpoint_get(sim, "bins", HDEM_CHECKPOINT_DOUBLE, 3 * (size_t)b->n_bins,
+                              b->bin_sum);
+}
+
 static void
 box_destroy(void *data)
 {
@@ -600,6 +628,8 @@ static const HdemMachineClass box_class = {
     .summarize = box_summarize,
     .analyze = box_analyze,
     .destroy = box_destroy,
+    .save = box_save,
+    .restore = box_restore,
 };
 
 static int

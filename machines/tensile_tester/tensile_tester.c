@@ -350,6 +350,52 @@ tensile_tester_summarize(void *data, HdemSim *sim)
   return HDEM_OK;
 }
 
+/* Checkpoints (ABI 1.2): the struct as a blob (the parameters and the
+ * pointers are those of the resumed run's create), the per-ball forces as
+ * arrays, the stop reason by number. */
+static const char *const stop_reasons[] = {
+    NULL, "fibre broken: the force fell below stop_drop of its maximum", "max_extension reached"};
+
+static int
+tensile_tester_save(void *data, HdemSim *sim)
+{
+  Tensile *self = data;
+  int64_t reason = 0;
+  for (int64_t k = 1; k < 3; k++)
+    if (self->stop_reason && strcmp(self->stop_reason, stop_reasons[k]) == 0) reason = k;
+  if (host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof *self, self) != HDEM_OK ||
+      host->checkpoint_put(sim, "stop_reason", HDEM_CHECKPOINT_INT64, 1, &reason) != HDEM_OK ||
+      host->checkpoint_put(sim, "f_prev", HDEM_CHECKPOINT_DOUBLE, (size_t)self->n, self->f_prev) !=
+          HDEM_OK ||
+      host->checkpoint_put(sim, "f_now", HDEM_CHECKPOINT_DOUBLE, (size_t)self->n, self->f_now) !=
+          HDEM_OK)
+    return HDEM_ERROR;
+  return HDEM_OK;
+}
+
+static int
+tensile_tester_restore(void *data, HdemSim *sim)
+{
+  Tensile *self = data, saved;
+  int64_t reason = 0;
+  if (host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof saved, &saved) != HDEM_OK ||
+      host->checkpoint_get(sim, "stop_reason", HDEM_CHECKPOINT_INT64, 1, &reason) != HDEM_OK)
+    return HDEM_ERROR;
+  if (saved.n != self->n) return host->error(sim, "the checkpoint's fibre has other balls");
+  saved.p = self->p;
+  saved.ids = self->ids;
+  saved.f_prev = self->f_prev;
+  saved.f_now = self->f_now;
+  saved.stop_reason = reason > 0 && reason < 3 ? stop_reasons[reason] : NULL;
+  *self = saved;
+  if (host->checkpoint_get(sim, "f_prev", HDEM_CHECKPOINT_DOUBLE, (size_t)self->n, self->f_prev) !=
+          HDEM_OK ||
+      host->checkpoint_get(sim, "f_now", HDEM_CHECKPOINT_DOUBLE, (size_t)self->n, self->f_now) !=
+          HDEM_OK)
+    return HDEM_ERROR;
+  return HDEM_OK;
+}
+
 static void
 tensile_tester_destroy(void *data)
 {
@@ -372,6 +418,8 @@ static const HdemMachineClass tensile_tester_class = {
     .finished = tensile_tester_finished,
     .summarize = tensile_tester_summarize,
     .destroy = tensile_tester_destroy,
+    .save = tensile_tester_save,
+    .restore = tensile_tester_restore,
 };
 
 static int

@@ -934,6 +934,31 @@ sep_destroy(void *data)
   host->free(self);
 }
 
+/* Checkpoints (ABI 1.2): the struct as a blob; the parameters, the scratch
+ * arrays and the quantities' references (pointers) are the resumed run's own. */
+static int
+sep_save(void *data, HdemSim *sim)
+{
+  return host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof(Sep), data);
+}
+
+static int
+sep_restore(void *data, HdemSim *sim)
+{
+  Sep *self = data;
+  Sep *saved = host->alloc(sizeof *saved);
+  int r = host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof *saved, saved);
+  if (r == HDEM_OK) {
+    saved->p = self->p;
+    saved->cl_mass = self->cl_mass;
+    saved->cl_mz = self->cl_mz;
+    memcpy(saved->ref, self->ref, sizeof saved->ref);
+    *self = *saved;
+  }
+  host->free(saved);
+  return r;
+}
+
 static const HdemMachineClass sep_class = {
     .struct_size = sizeof(HdemMachineClass),
     .name = "vibratory_separator",
@@ -946,6 +971,8 @@ static const HdemMachineClass sep_class = {
     .summarize = sep_summarize,
     .analyze = sep_analyze,
     .destroy = sep_destroy,
+    .save = sep_save,
+    .restore = sep_restore,
 };
 
 static int

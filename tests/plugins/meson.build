@@ -3,3 +3,4 @@ test_plugin = shared_module('nan_injector', 'nan_injector.c',
   name_prefix : '', include_directories : abi_inc, gnu_symbol_visibility : 'hidden',
   install : false)
 test_plugin_dir = meson.current_build_dir()
+subdir('crash')

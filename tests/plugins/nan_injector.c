@@ -54,8 +54,11 @@ nan_destroy(void *data)
   host->free(data);
 }
 
+/* Declared with the size of an ABI 1.1 machine class (it ends at destroy): a
+ * plugin built before the checkpoint hooks still loads (its save/restore read as
+ * NULL), and `--resume` refuses it by name (tests/test_checkpoint.py). */
 static const HdemMachineClass nan_class = {
-    .struct_size = sizeof(HdemMachineClass),
+    .struct_size = offsetof(HdemMachineClass, save),
     .name = "nan_injector",
     .description = "test machine: one ball whose velocity becomes NaN at a given step",
     .params = nan_params,

@@ -266,7 +266,29 @@ typedef struct HdemMachineClass {
    * host->sweep_*, write with host->analysis(). `ctx` is only for errors. */
   int (*analyze)(HdemSim *ctx, const HdemSweep *sweep);
   void (*destroy)(void *self);
+  /* ---- ABI 1.2 (the host reads them only from a class whose struct_size holds them) ---- */
+  /* Checkpoints (`hempdem run --resume`): save writes the machine's state with
+   * host->checkpoint_put; restore, called after create (same parameters) and
+   * after the host restored its own state, reads it back with
+   * host->checkpoint_get. Neither may change the simulation. A machine with
+   * state and without these hooks makes --resume refuse; one whose state is
+   * all in the host (walls, balls, bonds) sets HDEM_MACHINE_STATELESS. */
+  int (*save)(void *self, HdemSim *sim);
+  int (*restore)(void *self, HdemSim *sim);
+  uint32_t flags; /* HDEM_MACHINE_* */
 } HdemMachineClass;
+
+/* HdemMachineClass.flags (ABI 1.2) */
+enum {
+  HDEM_MACHINE_STATELESS = 1u << 0 /* nothing to save: a checkpoint needs no hooks */
+};
+
+/* Element types of host->checkpoint_put / checkpoint_get (ABI 1.2). */
+typedef enum HdemCheckpointType {
+  HDEM_CHECKPOINT_DOUBLE = 1, /* double */
+  HDEM_CHECKPOINT_INT64,      /* int64_t */
+  HDEM_CHECKPOINT_BYTES       /* raw bytes (a struct of this build) */
+} HdemCheckpointType;
 
 /* ---------------------------------------------------------------------- */
 /* State shared with machines                                              */
@@ -752,6 +774,19 @@ struct HdemHost {
   /* a region from YAML: {type: box, lo, hi} or {type: cylinder, base, axis, radius,
    * height} (axis normalised); HDEM_ERROR with a located error otherwise */
   int (*region_from_node)(HdemSim *sim, const HdemNode *node, HdemRegion *out);
+
+  /* ---- ABI 1.2 (test host->struct_size > offsetof(HdemHost, fn) first) ---- */
+
+  /* checkpoints, only inside the machine's save / restore hooks: a named
+   * array (letters, digits, '_', '-', '.') of `count` elements of `type`.
+   * get fails (HDEM_ERROR, with a message) when the name is absent or its
+   * type or count differ; count returns the stored element count, -1 if
+   * absent. */
+  int (*checkpoint_put)(HdemSim *sim, const char *name, HdemCheckpointType type, size_t count,
+                        const void *data);
+  int64_t (*checkpoint_count)(HdemSim *sim, const char *name);
+  int (*checkpoint_get)(HdemSim *sim, const char *name, HdemCheckpointType type, size_t count,
+                        void *data);
 };
 
 #ifdef __cplusplus

@@ -306,6 +306,28 @@ lid_press_destroy(void *data)
   host->free(data);
 }
 
+/* Checkpoints (ABI 1.2, `hempdem run --resume`): the host saves balls,
+ * walls, bonds and histories itself; the machine saves what only it knows.
+ * The struct goes as bytes (a checkpoint is read by the same build); the
+ * parameters, with their node pointer, stay those of the resumed run's
+ * create. A machine without state would set .flags = HDEM_MACHINE_STATELESS. */
+static int
+lid_press_save(void *data, HdemSim *sim)
+{
+  return host->checkpoint_put(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof(LidPress), data);
+}
+
+static int
+lid_press_restore(void *data, HdemSim *sim)
+{
+  LidPress *self = data, saved;
+  if (host->checkpoint_get(sim, "state", HDEM_CHECKPOINT_BYTES, sizeof saved, &saved) != HDEM_OK)
+    return HDEM_ERROR;
+  saved.p = self->p;
+  *self = saved;
+  return HDEM_OK;
+}
+
 static const HdemMachineClass lid_press_class = {
     .struct_size = sizeof(HdemMachineClass),
     .name = "lid_press",
@@ -319,6 +341,8 @@ static const HdemMachineClass lid_press_class = {
     .finished = lid_press_finished,
     .summarize = lid_press_summarize,
     .destroy = lid_press_destroy,
+    .save = lid_press_save,
+    .restore = lid_press_restore,
 };
 
 static int

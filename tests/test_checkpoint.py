@@ -1,0 +1,263 @@
+#!/usr/bin/env python3
+"""Checkpoints, stops and `hempdem run --resume` (issue 8): a run stopped
+(--stop-at-step, SIGINT, kill -9) and resumed from its checkpoint.h5 gives
+bit for bit what the same run gives in one go: every dataset of results.h5
+(histories, snapshots, bonds, breaks, walls, /summary attributes) compared
+with numpy.array_equal, and summary.json's results, histories, steps and
+status.
+
+Usage: test_checkpoint.py HEMPDEM_EXECUTABLE TEST_PLUGIN_DIR (run by meson test)."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import h5py
+import numpy as np
+
+HEMPDEM = None
+TEST_PLUGINS = None
+HERE = os.path.dirname(os.path.abspath(__file__))
+TENSILE = os.path.join(HERE, "configs", "checkpoint", "tensile.yaml")
+SHEAR = os.path.join(HERE, "configs", "checkpoint", "shear.yaml")
+SCENE = os.path.join(HERE, "configs", "checkpoint", "scene.yaml")
+THREADS = "2"
+SLOW = "machine.params.pull_velocity=0.1 m/s"  # ~86000 steps: time to send a signal
+
+
+def hempdem(*args):
+    return subprocess.run([HEMPDEM, *args], capture_output=True, text=True, errors="replace",
+                          timeout=300)
+
+
+def run(config, out, *extra):
+    return hempdem("run", "-q", "-t", THREADS, config, "--out", out, *extra)
+
+
+def resume(out, *extra):
+    return hempdem("run", "-q", "-t", THREADS, "--resume", out, *extra)
+
+
+def datasets(path):
+    """{path: array} of every dataset and {path@attr: value} of every attribute
+    (the stored YAML aside) of an HDF5 file."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                out[name] = obj[()]
+            for k, v in obj.attrs.items():
+                if k != "yaml":
+                    out[f"{name}@{k}"] = v
+        f.visititems(visit)
+        for k, v in f.attrs.items():
+            out[f"@{k}"] = v
+    return out
+
+
+def summary(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+class Base(unittest.TestCase):
+    def assertSameRun(self, a, b):
+        """results.h5 and summary.json of runs a and b agree bit for bit;
+        returns the number of datasets and attributes compared."""
+        da, db = datasets(os.path.join(a, "results.h5")), datasets(os.path.join(b, "results.h5"))
+        self.assertEqual(sorted(da), sorted(db))
+        for k in da:
+            self.assertTrue(np.array_equal(da[k], db[k]), f"{k} differs:\n{da[k]}\n{db[k]}")
+        sa, sb = summary(a), summary(b)
+        for k in ("status", "error", "steps", "timestep_s", "simulated_time_s", "balls", "bonds",
+                  "contacts_final", "results", "histories", "warnings"):
+            self.assertEqual(sa.get(k), sb.get(k), f"summary.json {k}")
+        return len(da)
+
+
+class StopAndResume(Base):
+    def test_tensile_bonds_break_after_resume(self):
+        """(a) Stopped at step 5000, long before the first bond breaks (step ~17300),
+        resumed: the breaks, the loading curve and the final state are the same."""
+        with tempfile.TemporaryDirectory() as tmp:
+            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+            r = run(TENSILE, full)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = run(TENSILE, part, "--stop-at-step", "5000")
+            self.assertEqual(r.returncode, 130, r.stderr)
+            s = summary(part)
+            self.assertEqual((s["status"], s["steps"]), ("stopped", 5000))
+            self.assertEqual(s["bonds"], 10)  # nothing broken yet
+            r = resume(part)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            s = summary(part)
+            self.assertEqual(s["status"], "completed")
+            self.assertGreater(s["results"]["broken_bonds"]["value"], 0)
+            self.assertGreater(s["results"]["failure_time"]["value"], 5000 * s["timestep_s"])
+            n = self.assertSameRun(full, part)
+            self.assertGreater(n, 300)
+            with h5py.File(os.path.join(part, "results.h5"), "r") as f:
+                self.assertIn("breaks", f["bonds"])
+            # resuming a completed run is refused
+            r = resume(part)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("completed already", r.stderr)
+
+    def test_shear_box_across_stage_changes(self):
+        """(b) Stopped twice (step 4000 while the specimen grows, 7000 while it
+        settles) and resumed across both stage changes (4550, 9100)."""
+        with tempfile.TemporaryDirectory() as tmp:
+            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+            r = run(SHEAR, full)
+            self.assertIn("before shearing", r.stderr)  # ends in consolidation: "failed"
+            r = run(SHEAR, part, "--stop-at-step", "4000")
+            self.assertEqual(r.returncode, 130, r.stderr)
+            r = resume(part, "--stop-at-step", "7000")
+            self.assertEqual(r.returncode, 130, r.stderr)
+            self.assertEqual(summary(part)["steps"], 7000)
+            r = resume(part)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            with h5py.File(os.path.join(part, "results.h5"), "r") as f:
+                stage = f["histories/stage"][:, 1]
+            self.assertEqual(sorted(set(stage)), [0, 1, 2])
+            self.assertGreater(self.assertSameRun(full, part), 200)
+
+    def test_scene_clumps_release_growth_outflow(self):
+        """The scene machine: growing balls, clumps released into bonded clusters
+        after the resume (the release bonds land in arrays restored empty), a
+        moving wall and an outlet recording pieces before and after the stop."""
+        with tempfile.TemporaryDirectory() as tmp:
+            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+            r = run(SCENE, full)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = run(SCENE, part, "--stop-at-step", "1500")
+            self.assertEqual(r.returncode, 130, r.stderr)
+            self.assertEqual(summary(part)["bonds"], 0)
+            r = resume(part)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            s = summary(part)
+            self.assertGreater(s["bonds"], 0)
+            self.assertGreater(s["results"]["outflow.passed.count"]["value"], 0)
+            self.assertGreater(self.assertSameRun(full, part), 300)
+
+    def test_refusals(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = resume(os.path.join(tmp, "nothing"))
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("checkpoint.h5", r.stderr)
+            r = hempdem("run", TENSILE, "--resume", tmp)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("takes no experiment file", r.stderr)
+
+
+class Signals(Base):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.full = os.path.join(cls.tmp.name, "full")
+        r = run(TENSILE, cls.full, "--set", SLOW)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def start(self, out):
+        p = subprocess.Popen([HEMPDEM, "run", "-q", "-t", THREADS, TENSILE, "--out", out,
+                              "--set", SLOW], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+        ck = os.path.join(out, "checkpoint.h5")
+        deadline = time.time() + 60
+        while not os.path.exists(ck) and p.poll() is None and time.time() < deadline:
+            time.sleep(0.01)
+        self.assertTrue(os.path.exists(ck), "no checkpoint appeared")
+        self.assertIsNone(p.poll(), "the run ended before it could be interrupted")
+        return p
+
+    def test_sigint(self):
+        """(c) SIGINT: exit 130, checkpoint, summary.json "stopped", results.h5
+        readable; --resume ends as the run done in one go."""
+        out = os.path.join(self.tmp.name, "sigint")
+        p = self.start(out)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 130, err)
+        s = summary(out)
+        self.assertEqual(s["status"], "stopped")
+        self.assertLess(s["steps"], summary(self.full)["steps"])
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            self.assertGreater(f["histories/ek"].shape[0], 0)
+        with h5py.File(os.path.join(out, "checkpoint.h5"), "r") as f:
+            self.assertEqual(int(f["sim/step"][0]), s["steps"])  # the state at the stop
+        r = resume(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(self.full, out)
+
+    def test_sigterm(self):
+        out = os.path.join(self.tmp.name, "sigterm")
+        p = self.start(out)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 143, err)
+        self.assertEqual(summary(out)["status"], "stopped")
+
+    def test_kill_9(self):
+        """(d) kill -9: results.h5 readable with the histories flushed so far,
+        the last checkpoint readable, no half-written summary.json; --resume
+        ends as the run done in one go."""
+        out = os.path.join(self.tmp.name, "kill")
+        p = self.start(out)
+        time.sleep(0.3)
+        p.kill()
+        p.wait()
+        self.assertEqual(p.returncode, -signal.SIGKILL)
+        with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+            ek = f["histories/ek"][()]
+            self.assertEqual(ek.shape[1], 2)
+            self.assertGreater(ek.shape[0], 0)
+            self.assertIn("yaml", f["config"].attrs)
+        with h5py.File(os.path.join(out, "checkpoint.h5"), "r") as f:
+            self.assertGreater(int(f["sim/step"][0]), 0)
+        path = os.path.join(out, "summary.json")
+        if os.path.exists(path):  # never half-written: the previous complete one
+            with open(path) as f:
+                json.load(f)
+        self.assertFalse([n for n in os.listdir(out) if n.startswith("summary.json.")])
+        r = resume(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(self.full, out)
+
+
+class Machines(Base):
+    def test_nan_names_checkpoint_and_machine_without_hooks(self):
+        """Item 4: the NaN message names the last good checkpoint; a machine
+        without save/restore hooks (the test plugin nan_injector, whose class has
+        the ABI 1.1 size: it still loads) makes --resume refuse, naming it."""
+        with tempfile.TemporaryDirectory() as tmp:
+            cfg = os.path.join(tmp, "nan.yaml")
+            with open(cfg, "w") as f:
+                f.write("hempdem: 1\n"
+                        "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m}}\n"
+                        "contacts: [{between: [a, a], model: linear}]\n"
+                        "solver: {duration: 1 s, gravity: [0, 0, -9.81]}\n"
+                        "machine: {plugin: nan_injector, params: {step: 500, material: a}}\n"
+                        "output: {history_every: 10, checkpoint_every: 200}\n")
+            out = os.path.join(tmp, "out")
+            r = hempdem("run", "-q", cfg, "--out", out, "--plugin-path", TEST_PLUGINS)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("non-finite velocity", r.stderr)
+            self.assertRegex(r.stderr, r"last good checkpoint is \S*checkpoint.h5, step 400")
+            self.assertIn("last good checkpoint", summary(out)["error"])
+            r = resume(out, "--plugin-path", TEST_PLUGINS)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("machine nan_injector", r.stderr)
+
+
+if __name__ == "__main__":
+    HEMPDEM = os.path.abspath(sys.argv.pop(1))
+    TEST_PLUGINS = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)
