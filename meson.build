@@ -37,6 +37,7 @@ cairo = dependency('cairo') # hempdem plot / render
 dl = cc.find_library('dl', required : false)
 m = cc.find_library('m', required : false)
 openmp = dependency('openmp', required : get_option('openmp'))
+mpi = dependency('mpi', language : 'c', required : get_option('mpi'))
 
 plugin_dir = get_option('prefix') / get_option('libdir') / 'hempdem' / 'plugins'
 if not plugin_dir.startswith('/')

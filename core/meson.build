@@ -18,6 +18,7 @@ core_sources = files(
   'json.c',
   'materials.c',
   'motion.c',
+  'ranks.c',
   'neighbor.c',
   'order.c',
   'outflow.c',
@@ -49,7 +50,10 @@ registry_c_args = [
 ]
 
 core_inc = include_directories('.', 'include/hempdem')
-core_deps = [glib, yaml, hdf5, dl, m, openmp]
+core_deps = [glib, yaml, hdf5, dl, m, openmp, mpi]
+if mpi.found()
+  registry_c_args += '-DHEMPDEM_HAVE_MPI'
+endif
 hempdem_core = static_library('hempdem-core', core_sources, version_h,
   include_directories : [core_inc, abi_inc],
   c_args : registry_c_args,

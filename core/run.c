@@ -20,6 +20,7 @@
 #include "summary.h"
 #include "sweep.h"
 #include "threads.h"
+#include "ranks.h"
 #include "vtk.h"
 #include "xdmf.h"
 
@@ -531,14 +532,16 @@ add_result(void *data, const char *name, double value, const char *unit)
   g_array_append_val((GArray *)data, r);
 }
 
-/* A member run by a child process: the child leaves its status and error in
- * DIR/.status, its results in DIR/results.h5. */
-static void
-collect_child(HdemSweep *sweep, const HdemSweepMember *mem, const char *dir, int wait_status)
+/* A member run by another process (a child, or an MPI rank): it leaves its
+ * status and error in DIR/.status, its results in DIR/results.h5. The
+ * status file is removed unless `keep`. */
+static HdemSweepEntry *
+collect_child(HdemSweep *sweep, const HdemSweepMember *mem, const char *dir, int wait_status,
+              gboolean keep)
 {
   char *path = g_build_filename(dir, ".status", NULL), *text = NULL;
   g_file_get_contents(path, &text, NULL, NULL);
-  g_remove(path);
+  if (!keep) g_remove(path);
   g_free(path);
   const char *status = "failed";
   char *error = NULL;
@@ -562,6 +565,66 @@ collect_child(HdemSweep *sweep, const HdemSweepMember *mem, const char *dir, int
   g_array_free(results, TRUE);
   g_free(error);
   g_free(text);
+  return g_ptr_array_index(sweep->members, sweep->members->len - 1);
+}
+
+/* Writes DIR/.status for collect_child(). */
+static void
+leave_status(const char *dir, const char *status, const char *error)
+{
+  char *path = g_build_filename(dir, ".status", NULL);
+  char *text = g_strdup_printf("%s\n%s", status, error ? error : "");
+  g_file_set_contents(path, text, -1, NULL);
+  g_free(text);
+  g_free(path);
+}
+
+/* The members over the MPI ranks (ranks.h): member m on rank m mod size, each
+ * rank running its own one after the other with its threads; then every
+ * rank reads every member's status and results from the shared output
+ * directory, so that all ranks hold the same sweep. */
+static gboolean
+run_members_mpi(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray *members,
+                char **dirs, HdemSweep *sweep)
+{
+  guint n = members->len, rank = (guint)hdem_mpi_rank(), size = (guint)hdem_mpi_size();
+  for (guint m = rank; m < n; m += size) {
+    char *error = NULL;
+    HdemSim *sim = NULL;
+    g_mkdir_with_parents(dirs[m], 0755);
+    if (!opt->quiet && n > 1)
+      g_printerr("hempdem: member %u of %u on rank %u -> %s\n", m + 1, n, rank, dirs[m]);
+    const char *status = stop_signal ? "not started"
+                                     : run_member(opt, reg, g_ptr_array_index(members, m), dirs[m],
+                                                  FALSE, &error, &sim);
+    leave_status(dirs[m], status, error);
+    g_free(error);
+    hdem_sim_free(sim);
+  }
+  hdem_mpi_barrier();
+  gboolean ok = TRUE;
+  for (guint m = 0; m < n; m++) {
+    HdemSweepEntry *e = collect_child(sweep, g_ptr_array_index(members, m), dirs[m], 0, TRUE);
+    e->rank = (int)(m % size);
+    if (n == 1) {
+      g_free(e->dir);
+      e->dir = g_strdup(".");
+    }
+    if (strcmp(e->status, "completed") != 0) {
+      ok = FALSE;
+      if (rank == 0)
+        g_printerr("hempdem: member %s %s on rank %d%s%s\n", e->dir, e->status, e->rank,
+                   e->error ? ": " : "", e->error ? e->error : "");
+    }
+  }
+  hdem_mpi_barrier(); /* every rank has read the status files */
+  if (rank == 0)
+    for (guint m = 0; m < n; m++) {
+      char *path = g_build_filename(dirs[m], ".status", NULL);
+      g_remove(path);
+      g_free(path);
+    }
+  return ok;
 }
 
 /* Runs members[0..n) into dirs[0..n), `jobs` at a time as separate
@@ -574,6 +637,7 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
 {
   guint n = members->len;
   gboolean ok = TRUE;
+  if (hdem_mpi_size() > 1) return run_members_mpi(opt, reg, members, dirs, sweep);
   if (jobs <= 1 || (n == 1 && !fork_always)) {
     gboolean show_progress = !opt->quiet && isatty(STDERR_FILENO);
     for (guint m = 0; m < n; m++) {
@@ -634,9 +698,7 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
         g_mkdir_with_parents(dir, 0755);
         const char *status =
             run_member(&quiet, reg, g_ptr_array_index(members, next), dir, FALSE, &error, &sim);
-        char *path = g_build_filename(dir, ".status", NULL);
-        char *text = g_strdup_printf("%s\n%s", status, error ? error : "");
-        g_file_set_contents(path, text, -1, NULL);
+        leave_status(dir, status, error);
         _exit(strcmp(status, "completed") == 0 ? 0
               : strcmp(status, "stopped") == 0 ? stop_exit_code()
                                                : 1);
@@ -703,7 +765,7 @@ run_members(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrArray 
       g_free(dir);
       continue;
     }
-    collect_child(sweep, g_ptr_array_index(members, m), dir, wait_status[m]);
+    collect_child(sweep, g_ptr_array_index(members, m), dir, wait_status[m], FALSE);
     int st = wait_status[m];
     if (WIFEXITED(st) &&
         (WEXITSTATUS(st) == HDEM_EXIT_SIGINT || WEXITSTATUS(st) == HDEM_EXIT_SIGTERM))
@@ -828,7 +890,8 @@ run_calibration(const HdemRunOptions *opt, Prepared *p, const char *base, const 
   char *text = hdem_json_finish(j);
   char *path = g_build_filename(base, "summary.json", NULL);
   GError *we = NULL;
-  if (g_mkdir_with_parents(base, 0755) != 0 || !hdem_write_file_atomic(path, text, &we)) {
+  if (hdem_mpi_rank() == 0 &&
+      (g_mkdir_with_parents(base, 0755) != 0 || !hdem_write_file_atomic(path, text, &we))) {
     g_printerr("hempdem: %s\n", we ? we->message : g_strerror(errno));
     g_clear_error(&we);
     ok = FALSE;
@@ -865,6 +928,7 @@ static gboolean
 finish_sweep(const HdemRunOptions *opt, const HdemRegistry *reg, HdemSweep *sweep, const char *base,
              const char *name, const HdemMachineClass *machine, gboolean ok)
 {
+  if (hdem_mpi_rank() != 0) return ok; /* every rank holds the sweep; rank 0 writes it */
   if (machine && machine->analyze && !run_stopped) {
     HdemSim *ctx = hdem_sim_new(NULL, opt->config_path, reg, hdem_host());
     const HdemClass *cls = hdem_registry_find(reg, HDEM_CLASS_MACHINE, machine->name, NULL);

@@ -61,6 +61,7 @@ hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
   e->dir = g_strdup(dir);
   e->status = g_strdup(status);
   e->error = g_strdup(error);
+  e->rank = -1;
   e->results = results_new();
   for (guint k = 0; sim && k < sim->results->len; k++) {
     const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
@@ -166,6 +167,10 @@ hdem_sweep_write(HdemJson *j, const HdemSweep *sweep, const char *name, const ch
     hdem_json_string(j, e->dir);
     hdem_json_key(j, "status");
     hdem_json_string(j, e->status);
+    if (e->rank >= 0) {
+      hdem_json_key(j, "rank");
+      hdem_json_int(j, e->rank);
+    }
     if (e->error) {
       hdem_json_key(j, "error");
       hdem_json_string(j, e->error);

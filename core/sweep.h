@@ -19,6 +19,7 @@ typedef struct {
   char *status;                  /* completed / stopped / failed */
   char *error;                   /* failure message or NULL */
   GArray *results;               /* HdemResult copies */
+  int rank;                      /* the MPI rank that ran it (ranks.h), -1 without MPI */
 } HdemSweepEntry;
 
 HdemSweep *hdem_sweep_new(void);

@@ -99,3 +99,7 @@ test('plugin-sdk', python3,
 if get_option('fuzz')
   subdir('fuzz')
 endif
+
+# sweeps over 2 MPI ranks equal the serial sweep (skipped without MPI in the build)
+test('mpi', python3, args : [files('test_mpi.py'), hempdem_exe, test_plugin_dir],
+  depends : [hempdem_exe, test_plugin], timeout : 300, suite : 'cli')

@@ -10,6 +10,7 @@
 #include "plot.h"
 #include "render.h"
 #include "run.h"
+#include "ranks.h"
 #include "threads.h"
 
 /* The help texts. `hempdem --help` is usage_text; each command's --help is
@@ -264,15 +265,27 @@ main(int argc, char **argv)
   }
   if (strcmp(cmd, "--version") == 0) {
     printf("hempdem %s (plugin ABI %d.%d)\n", HEMPDEM_VERSION, HDEM_ABI_MAJOR, HDEM_ABI_MINOR);
+    if (hdem_mpi_built()) printf("built with MPI: sweeps run over the ranks of mpirun\n");
     return HDEM_EXIT_OK;
   }
   /* the subcommand's own argv: argv[0] = "hempdem CMD" */
   char *prog = g_strdup_printf("hempdem %s", cmd);
   argv[1] = prog;
   int code;
-  if (strcmp(cmd, "run") == 0)
+  if (strcmp(cmd, "run") == 0) {
+    GError *e = NULL;
+    if (!hdem_mpi_init(&argc, &argv, &e)) {
+      g_printerr("hempdem run: %s\n", e->message);
+      g_error_free(e);
+      g_free(prog);
+      return HDEM_EXIT_INPUT;
+    }
+    /* ranks sharing a node share its cores, unless HEMPDEM_THREADS or --threads says */
+    if (hdem_mpi_local_size() > 1 && !g_getenv("HEMPDEM_THREADS"))
+      hdem_set_default_threads(MAX(1, hdem_threads_available() / hdem_mpi_local_size()));
     code = cmd_run_or_check(argc - 1, argv + 1, TRUE);
-  else if (strcmp(cmd, "check") == 0)
+    hdem_mpi_finalize();
+  } else if (strcmp(cmd, "check") == 0)
     code = cmd_run_or_check(argc - 1, argv + 1, FALSE);
   else if (strcmp(cmd, "plugins") == 0)
     code = cmd_list_or_describe(argc - 1, argv + 1, FALSE);

@@ -1,0 +1,112 @@
+/* ranks.c — the ranks of an MPI-distributed sweep, see ranks.h. */
+#include "ranks.h"
+
+#include "config.h"
+
+#include <stdlib.h>
+
+#ifdef HEMPDEM_HAVE_MPI
+#include <mpi.h>
+#endif
+
+static int rank, size = 1, local_size = 1;
+static gboolean started;
+
+/* The world size an MPI launcher announces in the environment (Open MPI,
+ * MPICH/Hydra, Slurm), or 0 when there is none. */
+static int
+launcher_size(void)
+{
+  static const char *vars[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"};
+  for (gsize k = 0; k < G_N_ELEMENTS(vars); k++) {
+    const char *v = g_getenv(vars[k]);
+    if (v) return atoi(v);
+  }
+  return 0;
+}
+
+gboolean
+hdem_mpi_init(int *argc, char ***argv, GError **error)
+{
+  int announced = launcher_size();
+  if (announced == 0) return TRUE;
+#ifdef HEMPDEM_HAVE_MPI
+  (void)error;
+  MPI_Init(argc, argv);
+  started = TRUE;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  MPI_Comm_size(node, &local_size);
+  MPI_Comm_free(&node);
+  return TRUE;
+#else
+  (void)argc, (void)argv;
+  if (announced <= 1) return TRUE;
+  g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+              "started by mpirun with %d ranks, but this hempdem was built without MPI: every "
+              "rank would run the whole experiment. Install libopenmpi-dev and rebuild "
+              "(meson setup --reconfigure build), or run without mpirun",
+              announced);
+  return FALSE;
+#endif
+}
+
+gboolean
+hdem_mpi_built(void)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  return TRUE;
+#else
+  return FALSE;
+#endif
+}
+
+void
+hdem_mpi_finalize(void)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  if (started) MPI_Finalize();
+#endif
+  started = FALSE;
+}
+
+int
+hdem_mpi_rank(void)
+{
+  return rank;
+}
+
+int
+hdem_mpi_size(void)
+{
+  return size;
+}
+
+int
+hdem_mpi_local_size(void)
+{
+  return local_size;
+}
+
+void
+hdem_mpi_barrier(void)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  if (started) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+gboolean
+hdem_mpi_all(gboolean ok)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  if (started) {
+    int mine = ok ? 1 : 0, all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return all == 1;
+  }
+#endif
+  return ok;
+}
