@@ -58,7 +58,13 @@ sweep:
 
 def run(args, mpi=0):
     cmd = ([MPIRUN, "-n", str(mpi)] if mpi else []) + [HEMPDEM, "run", "--quiet", *args]
-    return subprocess.run(cmd, capture_output=True, text=True, env=MPI_ENV, timeout=300)
+    env = dict(MPI_ENV)
+    if mpi and "ASAN_OPTIONS" in env:
+        # under the sanitizer build: Open MPI's components leak at MPI_Finalize and are
+        # unloaded by then (unnamed frames no suppression can match); ours are checked by
+        # the serial runs and every other test
+        env["ASAN_OPTIONS"] += ":detect_leaks=0"
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=300)
 
 
 def member_arrays(path):
