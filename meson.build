@@ -79,6 +79,7 @@ hempdem_exe = executable('hempdem', 'core/cli/main.c', 'core/cli/h5read.c', 'cor
   'core/cli/optionhelp.c', 'core/cli/plot.c', 'core/cli/render.c',
   'core/cli/snapshot.c', 'core/cli/colorby.c',
   dependencies : [core_dep, cairo], install : true)
+tree_plugins = [] # every plugin of this tree, for the tests that load them
 subdir('contact_models')
 subdir('machines')
 subdir('tests')

@@ -51,31 +51,31 @@ engine_tests = {
 }
 foreach name, src : engine_tests
   test(name, executable('test-' + name, src, dependencies : core_dep),
-    protocol : 'tap', timeout : 300, suite : 'physics')
+    depends : tree_plugins, protocol : 'tap', timeout : 300, suite : 'physics')
 endforeach
 
 python3 = find_program('/usr/bin/python3', 'python3')
 test('cli', python3, args : [files('test_cli.py'), hempdem_exe, test_plugin_dir],
-  depends : [hempdem_exe, test_plugin], timeout : 600, suite : 'cli')
+  depends : [hempdem_exe, test_plugin] + tree_plugins, timeout : 600, suite : 'cli')
 test('plot', python3, args : [files('test_plot.py'), hempdem_exe],
-  depends : hempdem_exe, timeout : 120, suite : 'cli')
+  depends : [hempdem_exe] + tree_plugins, timeout : 120, suite : 'cli')
 test('vtk', python3, args : [files('test_vtk.py'), hempdem_exe, test_plugin_dir],
-  depends : [hempdem_exe, test_plugin], timeout : 120, suite : 'cli')
+  depends : [hempdem_exe, test_plugin] + tree_plugins, timeout : 120, suite : 'cli')
 test('fuzz-regressions', python3, args : [files('test_fuzz_regressions.py'), hempdem_exe],
-  depends : hempdem_exe, timeout : 120, suite : 'cli')
+  depends : [hempdem_exe] + tree_plugins, timeout : 120, suite : 'cli')
 # valgrind memcheck of a short run (not under the sanitizers: they do not mix)
 valgrind = find_program('valgrind', required : false)
 if valgrind.found() and get_option('b_sanitize') == 'none'
   test('valgrind', python3, args : [files('test_valgrind.py'), valgrind.full_path(), hempdem_exe,
                                     meson.project_source_root()],
-    depends : hempdem_exe, timeout : 300, suite : 'cli')
+    depends : [hempdem_exe] + tree_plugins, timeout : 300, suite : 'cli')
 endif
 test('safety', python3, args : [files('test_safety.py'), hempdem_exe],
-  depends : hempdem_exe, timeout : 120, suite : 'cli')
+  depends : [hempdem_exe] + tree_plugins, timeout : 120, suite : 'cli')
 test('crash', python3, args : [files('test_crash.py'), hempdem_exe, crash_plugin_dir],
-  depends : [hempdem_exe, crash_plugin], timeout : 120, suite : 'cli')
+  depends : [hempdem_exe, crash_plugin] + tree_plugins, timeout : 120, suite : 'cli')
 test('checkpoint', python3, args : [files('test_checkpoint.py'), hempdem_exe, test_plugin_dir],
-  depends : [hempdem_exe, test_plugin], timeout : 300, suite : 'cli')
+  depends : [hempdem_exe, test_plugin] + tree_plugins, timeout : 300, suite : 'cli')
 
 # docs/config-reference.md is what `hempdem describe --all --markdown` prints
 # (regenerate: ninja -C BUILD config-reference), and each of its core sections
@@ -85,16 +85,16 @@ reference_md = files('../docs/config-reference.md')
 test('config-reference', python3,
   args : [files('../tools/config-reference.py'), '--check', '--expect', plugin_class_names,
           hempdem_exe, reference_md],
-  depends : [hempdem_exe], suite : 'docs')
+  depends : [hempdem_exe] + tree_plugins, suite : 'docs')
 test('reference-keys', python3, args : [files('test_reference.py'), hempdem_exe, reference_md],
-  depends : [hempdem_exe], timeout : 300, suite : 'docs')
+  depends : [hempdem_exe] + tree_plugins, timeout : 300, suite : 'docs')
 
 # the plugin SDK: stage `meson install`, build plugins/template against it, run its plugins
 meson_prog = find_program('meson')
 test('plugin-sdk', python3,
   args : [files('test_plugin_sdk.py'), meson.project_build_root(), meson.project_source_root(),
           meson_prog.full_path()],
-  depends : [hempdem_exe], timeout : 300, suite : 'cli')
+  depends : [hempdem_exe] + tree_plugins, timeout : 300, suite : 'cli')
 
 if get_option('fuzz')
   subdir('fuzz')
@@ -102,4 +102,4 @@ endif
 
 # sweeps over 2 MPI ranks equal the serial sweep (skipped without MPI in the build)
 test('mpi', python3, args : [files('test_mpi.py'), hempdem_exe, test_plugin_dir],
-  depends : [hempdem_exe, test_plugin], timeout : 300, suite : 'cli')
+  depends : [hempdem_exe, test_plugin] + tree_plugins, timeout : 300, suite : 'cli')

@@ -1,1 +1,1 @@
-shared_module('linear', 'linear.c', kwargs : plugin_kwargs, dependencies : m)
+tree_plugins += shared_module('linear', 'linear.c', kwargs : plugin_kwargs, dependencies : m)
