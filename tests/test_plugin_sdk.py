@@ -220,27 +220,11 @@ output: {{history_every: 1 ms}}
     def test_one_ball_press(self):
         """Floor-ball and ball-lid in series: F = (Kn / 2) (h0 - h), Kn the ball's kn (the
         walls are rigid); the published force and stress agree with it."""
-        kn, half = 1e4, 1.5e-3
-        s, h5 = self.run_yaml("press1", f"""hempdem: 1
-materials:
-  grain: {{density: 1000 kg/m^3, kn: {kn} N/m, ks: {kn} N/m, friction: 0.5, restitution: 0.5}}
-  steel: {{friction: 0.0}}
-contacts: [{{between: [grain, steel], model: linear_rolling}}]
-solver: {{damping: {{local: 0.7}}, gravity: [0, 0, -9.81 m/s^2], duration: 0.5 s}}
-machine:
-  plugin: lid_press
-  params:
-    box: {{lo: [-1.5 mm, -1.5 mm, 0], hi: [1.5 mm, 1.5 mm, 2.6 mm]}}
-    count: 1
-    radius: 1 mm
-    material: grain
-    wall_material: steel
-    settle: 0.02 s
-    settle_speed: 1 mm/s
-    speed: 5 mm/s
-    max_strain: 0.02
-output: {{history_every: 20}}
-""")
+        # the configuration of the template's own test (tests/test_press.py), sampled finer
+        sys.path.insert(0, os.path.join(SOURCE, "plugins", "template", "tests"))
+        import test_press
+        kn, half = test_press.KN, 1.5e-3
+        s, h5 = self.run_yaml("press1", test_press.CONFIG + "output: {history_every: 20}\n")
         res = {k: v["value"] for k, v in s["results"].items()}
         self.assertIn("max_strain reached", s["stop_reason"])
         h0, strain, force = res["bed_height"], res["final_strain"], res["final_force"]
