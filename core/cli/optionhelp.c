@@ -3,6 +3,8 @@
 
 #include <stdio.h>
 
+#include "help.h"
+
 void
 hdem_option_help_add(GOptionContext *ctx, gboolean *help)
 {
@@ -10,6 +12,20 @@ hdem_option_help_add(GOptionContext *ctx, gboolean *help)
       {"help", 'h', 0, G_OPTION_ARG_NONE, help, "display this help and exit", NULL}, {NULL}};
   g_option_context_set_help_enabled(ctx, FALSE);
   g_option_context_add_main_entries(ctx, own, NULL);
+}
+
+GOptionContext *
+hdem_option_context_new(const char *arguments, const char *summary, const char *examples,
+                        const GOptionEntry *entries, gboolean *help)
+{
+  GOptionContext *ctx = g_option_context_new(arguments);
+  g_option_context_set_summary(ctx, summary);
+  char *description = g_strconcat("Examples:\n", examples, "\n", hdem_help_footer, NULL);
+  g_option_context_set_description(ctx, description);
+  g_free(description);
+  hdem_option_help_add(ctx, help);
+  g_option_context_add_main_entries(ctx, entries, NULL);
+  return ctx;
 }
 
 void

@@ -16,7 +16,6 @@
 
 #include "draw.h"
 #include "h5read.h"
-#include "help.h"
 #include "optionhelp.h"
 #include "run.h"
 
@@ -457,23 +456,17 @@ hdem_cmd_plot(int argc, char **argv)
       {"size", 0, 0, G_OPTION_ARG_STRING, &size, "image size (default 800x600)", "WxH"},
       {"title", 0, 0, G_OPTION_ARG_STRING, &title, "title (default: the run's directory)", "T"},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("RESULTS... NAME...");
-  g_option_context_set_summary(
-      ctx, "Plot histories (/histories/NAME) against time or against another history.\n\n"
-           "RESULTS is an existing path: a results.h5, a run's output directory, or a\n"
-           "sweep's directory (all its members 000/, 001/, ... overlaid). Every other\n"
-           "argument is a history name. Values with a second unit get a right axis.");
-  char *description =
-      g_strconcat("Examples:\n"
-                  "  hempdem plot out/pour ek -o ek.png\n"
-                  "  hempdem plot out/shear normal_force --x displacement -o f.svg\n"
-                  "  hempdem plot out/sweep ek -o sweep.pdf   (every member 000/, 001/, ...)\n\n",
-                  hdem_help_footer, NULL);
-  g_option_context_set_description(ctx, description);
-  g_free(description);
   gboolean help = FALSE;
-  hdem_option_help_add(ctx, &help);
-  g_option_context_add_main_entries(ctx, entries, NULL);
+  GOptionContext *ctx = hdem_option_context_new(
+      "RESULTS... NAME...",
+      "Plot histories (/histories/NAME) against time or against another history.\n\n"
+      "RESULTS is an existing path: a results.h5, a run's output directory, or a\n"
+      "sweep's directory (all its members 000/, 001/, ... overlaid). Every other\n"
+      "argument is a history name. Values with a second unit get a right axis.",
+      "  hempdem plot out/pour ek -o ek.png\n"
+      "  hempdem plot out/shear normal_force --x displacement -o f.svg\n"
+      "  hempdem plot out/sweep ek -o sweep.pdf   (every member 000/, 001/, ...)\n",
+      entries, &help);
   GError *e = NULL;
   int code = HDEM_EXIT_INPUT;
   GPtrArray *refs = g_ptr_array_new_with_free_func((GDestroyNotify)hdem_results_ref_free);

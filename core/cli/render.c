@@ -18,7 +18,6 @@
 #include "colorby.h"
 #include "draw.h"
 #include "h5read.h"
-#include "help.h"
 #include "optionhelp.h"
 #include "hempdem-plugin.h"
 #include "run.h"
@@ -494,20 +493,14 @@ hdem_cmd_render(int argc, char **argv)
        "eye direction above the xy plane, degrees (overrides --view)", "DEG"},
       {"size", 0, 0, G_OPTION_ARG_STRING, &size, "image size (default 800x800)", "WxH"},
       {NULL}};
-  GOptionContext *ctx = g_option_context_new("RESULTS");
-  g_option_context_set_summary(
-      ctx, "Draw the balls of one snapshot (/snapshots/N) as shaded spheres, walls outlined.\n\n"
-           "RESULTS is a results.h5 or a run's output directory (one member of a sweep).");
-  char *description =
-      g_strconcat("Examples:\n"
-                  "  hempdem render out/pour -o pour.png\n"
-                  "  hempdem render out/stem --color bonds --view y -o stem.pdf\n\n",
-                  hdem_help_footer, NULL);
-  g_option_context_set_description(ctx, description);
-  g_free(description);
   gboolean help = FALSE;
-  hdem_option_help_add(ctx, &help);
-  g_option_context_add_main_entries(ctx, entries, NULL);
+  GOptionContext *ctx = hdem_option_context_new(
+      "RESULTS",
+      "Draw the balls of one snapshot (/snapshots/N) as shaded spheres, walls outlined.\n\n"
+      "RESULTS is a results.h5 or a run's output directory (one member of a sweep).",
+      "  hempdem render out/pour -o pour.png\n"
+      "  hempdem render out/stem --color bonds --view y -o stem.pdf\n",
+      entries, &help);
   GError *e = NULL;
   int code = HDEM_EXIT_INPUT;
   GPtrArray *refs = g_ptr_array_new_with_free_func((GDestroyNotify)hdem_results_ref_free);
