@@ -90,27 +90,29 @@ typedef struct {
   int32_t *status;   /* per entry break status (bonds), or NULL */
   const int32_t *bi; /* ball i of each entry */
   const int32_t *bj; /* ball j of each entry (NULL for walls) */
+  gint64 own_end;    /* pairs: the chunk's rows end here; a partner j below it is the
+                      * chunk's own ball and takes its share directly, not via a slot */
 } Target;
 
 static Target
 pair_target(HdemSim *sim)
 {
   HdemPairList *L = &sim->nb.pairs;
-  return (Target){ENTRY_PAIR, L->hist, L->n_hist, sim->pair_f, NULL, L->i, L->j};
+  return (Target){ENTRY_PAIR, L->hist, L->n_hist, sim->pair_f, NULL, L->i, L->j, 0};
 }
 
 static Target
 wall_target(HdemSim *sim)
 {
   HdemPairList *L = &sim->nb.walls;
-  return (Target){ENTRY_WALL, L->hist, L->n_hist, sim->wall_f, NULL, L->i, NULL};
+  return (Target){ENTRY_WALL, L->hist, L->n_hist, sim->wall_f, NULL, L->i, NULL, 0};
 }
 
 static Target
 bond_target(HdemSim *sim)
 {
   HdemBonds *Bd = &sim->bonds;
-  return (Target){ENTRY_BOND, Bd->hist, Bd->n_hist, Bd->slots, Bd->status, Bd->i, Bd->j};
+  return (Target){ENTRY_BOND, Bd->hist, Bd->n_hist, Bd->slots, Bd->status, Bd->i, Bd->j, 0};
 }
 
 static void
@@ -194,10 +196,17 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
       B->f[i][0] += F[0], B->f[i][1] += F[1], B->f[i][2] += F[2];
       B->t[i][0] += Ti[0], B->t[i][1] += Ti[1], B->t[i][2] += Ti[2];
       double *s = t->slots + 6 * k;
-      s[0] = F[0], s[1] = F[1], s[2] = F[2];
       if (t->kind == ENTRY_PAIR) {
-        s[3] = Tj[0], s[4] = Tj[1], s[5] = Tj[2]; /* ball j gathers it */
+        gint64 j = t->bj[k];
+        if (j < t->own_end) { /* j is a row of this chunk too */
+          B->f[j][0] -= F[0], B->f[j][1] -= F[1], B->f[j][2] -= F[2];
+          B->t[j][0] += Tj[0], B->t[j][1] += Tj[1], B->t[j][2] += Tj[2];
+        } else { /* ball j gathers it */
+          s[0] = F[0], s[1] = F[1], s[2] = F[2];
+          s[3] = Tj[0], s[4] = Tj[1], s[5] = Tj[2];
+        }
       } else {
+        s[0] = F[0], s[1] = F[1], s[2] = F[2];
         /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) - li n x F + mj;
          * wall_loads() adds the first term */
         s[3] = Tj[0] - Ti[0] + (moments ? mix[c] : 0.0);
@@ -276,18 +285,21 @@ pack_balls(HdemSim *sim)
   HdemBalls *B = &sim->balls;
   if (B->n > sim->hot_cap) {
     sim->hot_cap = MAX(B->n, 2 * sim->hot_cap);
-    g_free(sim->hot);
-    sim->hot = g_malloc_n((gsize)sim->hot_cap, sizeof(HdemHot));
+    g_aligned_free(sim->hot_pos);
+    g_aligned_free(sim->hot);
+    sim->hot_pos = g_aligned_alloc((gsize)sim->hot_cap, sizeof(HdemHotPos), 64);
+    sim->hot = g_aligned_alloc((gsize)sim->hot_cap, sizeof(HdemHot), 64);
   }
+  HdemHotPos *pos = sim->hot_pos;
   HdemHot *hot = sim->hot;
   const double *clump_mass = sim->clumps.mass;
 #pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 16384)
   for (gint64 i = 0; i < B->n; i++) {
     HdemHot *h = &hot[i];
-    memcpy(h->x, B->x[i], sizeof h->x);
+    memcpy(pos[i].x, B->x[i], sizeof pos[i].x);
+    pos[i].r = B->radius[i];
     memcpy(h->v, B->v[i], sizeof h->v);
     memcpy(h->w, B->w[i], sizeof h->w);
-    h->r = B->radius[i];
     h->material = B->material[i];
     h->clump = (int32_t)B->clump[i];
     h->m = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY
@@ -317,15 +329,16 @@ batch_push(HdemBatchBuf *bb, const Target *t, gint64 k, int32_t pair, const doub
   for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = t ? t->hist[k * t->stride + f] : 0.0;
 }
 
-/* Geometry of balls a and b at centre distance d along unit n (a -> b):
- * overlap, lever arms and relative velocities at the contact point. */
+/* Geometry of balls a and b (radii ri, rj) at centre distance d along unit
+ * n (a -> b): overlap, lever arms and relative velocities at the contact
+ * point. */
 static inline void
-pair_kinematics(const HdemHot *a, const HdemHot *b, const double n[3], double d, double *overlap,
-                double *li, double *lj, double v[3], double w[3])
+pair_kinematics(const HdemHot *a, const HdemHot *b, double ri, double rj, const double n[3],
+                double d, double *overlap, double *li, double *lj, double v[3], double w[3])
 {
-  *overlap = a->r + b->r - d;
-  *li = a->r - 0.5 * *overlap;
-  *lj = b->r - 0.5 * *overlap;
+  *overlap = ri + rj - d;
+  *li = ri - 0.5 * *overlap;
+  *lj = rj - 0.5 * *overlap;
   const double *wi = a->w, *wj = b->w;
   /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
   double wsx = *li * wi[0] + *lj * wj[0], wsy = *li * wi[1] + *lj * wj[1],
@@ -366,37 +379,57 @@ init_rows(HdemSim *sim, gint64 r0, gint64 r1)
   }
 }
 
-/* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches. */
+/* Entries per sweep of the first pass of pairs_phase. */
+enum { SWEEP = 256 };
+
+/* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches. Two
+ * passes over each sweep of entries: the first only tests which pairs touch,
+ * without a branch, so the loads of the partners' records overlap instead of
+ * waiting behind a mispredicted jump; the second evaluates the touching ones
+ * in entry order. */
 static void
 pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
 {
+  const HdemHotPos *pos = sim->hot_pos;
   const HdemHot *hot = sim->hot;
+  gboolean clumps = sim->clumps.n > 0;
   HdemPairList *L = &sim->nb.pairs;
-  const Target t = pair_target(sim);
+  Target t = pair_target(sim);
+  t.own_end = r1;
   gint32 nmat = (gint32)sim->materials.n;
   if (!pass->stiffness) init_rows(sim, r0, r1);
-  for (gint64 i = r0; i < r1; i++) {
-    const HdemHot *a = &hot[i];
-    for (gint64 k = L->start[i]; k < L->start[i + 1]; k++) {
-      gint64 j = L->j[k];
+  gint64 touch[SWEEP], gone[SWEEP];
+  for (gint64 k0 = L->start[r0]; k0 < L->start[r1]; k0 += SWEEP) {
+    gint64 k1 = MIN(k0 + SWEEP, L->start[r1]);
+    gsize nt = 0, ng = 0;
+    for (gint64 k = k0; k < k1; k++) {
       /* the partners are scattered in memory: fetch a few entries ahead */
-      if (k + 16 < L->n) __builtin_prefetch(&hot[L->j[k + 16]]);
-      const HdemHot *b = &hot[j];
-      double dx = b->x[0] - a->x[0];
-      double dy = b->x[1] - a->x[1];
-      double dz = b->x[2] - a->x[2];
-      double ri = a->r, rj = b->r;
-      double d2 = dx * dx + dy * dy + dz * dz;
-      double rs = ri + rj;
+      if (k + 16 < L->n) __builtin_prefetch(&pos[L->j[k + 16]]);
+      gint64 i = L->i[k], j = L->j[k];
+      const HdemHotPos *a = &pos[i], *b = &pos[j];
+      double dx = b->x[0] - a->x[0], dy = b->x[1] - a->x[1], dz = b->x[2] - a->x[2];
+      double rs = a->r + b->r;
+      gboolean hit = dx * dx + dy * dy + dz * dz < rs * rs;
       /* members of one clump do not interact */
-      gboolean same_clump = a->clump >= 0 && a->clump == b->clump;
-      if (d2 >= rs * rs || same_clump) {
-        if (L->touching[k] && !pass->stiffness) {
-          L->touching[k] = 0;
-          for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)k * L->n_hist + f] = 0.0;
-        }
-        continue;
+      if (clumps) hit &= !(hot[i].clump >= 0 && hot[i].clump == hot[j].clump);
+      touch[nt] = k, nt += hit;
+      gone[ng] = k, ng += (!hit) & L->touching[k];
+    }
+    if (!pass->stiffness)
+      for (gsize g = 0; g < ng; g++) {
+        gint64 k = gone[g];
+        L->touching[k] = 0;
+        for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)k * L->n_hist + f] = 0.0;
       }
+    for (gsize c = 0; c < nt; c++) {
+      gint64 k = touch[c];
+      if (c + 8 < nt) __builtin_prefetch(&hot[L->j[touch[c + 8]]]);
+      gint64 i = L->i[k], j = L->j[k];
+      const HdemHot *a = &hot[i], *b = &hot[j];
+      double dx = pos[j].x[0] - pos[i].x[0], dy = pos[j].x[1] - pos[i].x[1],
+             dz = pos[j].x[2] - pos[i].x[2];
+      double ri = pos[i].r, rj = pos[j].r;
+      double d2 = dx * dx + dy * dy + dz * dz;
       gint32 mi = a->material, mj = b->material;
       gint16 model = sim->ball_model[mi * nmat + mj];
       if (model < 0) {
@@ -411,7 +444,7 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       double n[3] = {dx * inv, dy * inv, dz * inv};
       if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
       double overlap, li, lj, v[3], w[3];
-      pair_kinematics(a, b, n, d, &overlap, &li, &lj, v, w);
+      pair_kinematics(a, b, ri, rj, n, d, &overlap, &li, &lj, v, w);
       HdemBatchBuf *bb = thread_batch(sim, tid, model);
       batch_push(bb, &t, k, sim->ball_pair[mi * nmat + mj], n, overlap, v, w, ri, rj, a->m, b->m,
                  li, lj);
@@ -497,7 +530,8 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
     double n[3] = {dx * inv, dy * inv, dz * inv};
     if (d == 0.0) n[2] = 1.0;
     double overlap, li, lj, v[3], w[3];
-    pair_kinematics(&sim->hot[i], &sim->hot[j], n, d, &overlap, &li, &lj, v, w);
+    pair_kinematics(&sim->hot[i], &sim->hot[j], B->radius[i], B->radius[j], n, d, &overlap, &li,
+                    &lj, v, w);
     gint16 model = Bd->type[k];
     HdemBatchBuf *bb = thread_batch(sim, tid, model);
     batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], sim->hot[i].m,
@@ -635,23 +669,23 @@ wall_loads(HdemSim *sim)
   }
 }
 
-/* Completes every ball's force: gravity, its own rows and its wall contacts
- * are in already (the chunk of its rows added them in entry order); here
- * come its column entries and bonds, in list order. Then clump members are
- * summed into their clumps. */
+/* Completes the force on balls r0 .. r1-1, the rows of one pair chunk:
+ * gravity, its own rows, the column entries of the chunk's own rows and
+ * its wall contacts are in already (added in entry order); here come its
+ * column entries from earlier chunks and its bonds, in list order. */
 static void
-gather(HdemSim *sim)
+gather_rows(HdemSim *sim, gint64 r0, gint64 r1)
 {
   HdemBalls *B = &sim->balls;
   const HdemPairList *P = &sim->nb.pairs;
   HdemBonds *Bd = &sim->bonds;
-  hdem_bonds_index(Bd, B->n);
   const double *pf = sim->pair_f, *bf = Bd->slots;
-#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 4096)
-  for (gint64 i = 0; i < B->n; i++) {
+  gint64 own = P->start[r0]; /* entries from here on are rows of this chunk */
+  for (gint64 i = r0; i < r1; i++) {
     double f0 = B->f[i][0], f1 = B->f[i][1], f2 = B->f[i][2];
     double t0 = B->t[i][0], t1 = B->t[i][1], t2 = B->t[i][2];
-    for (gint64 c = P->cstart[i]; c < P->cstart[i + 1]; c++) {
+    /* a ball's column lists its entries in increasing order */
+    for (gint64 c = P->cstart[i]; c < P->cstart[i + 1] && P->col[c] < own; c++) {
       gint64 k = P->col[c];
       if (!P->touching[k]) continue;
       const double *s = pf + 6 * k;
@@ -672,6 +706,19 @@ gather(HdemSim *sim)
     B->f[i][0] = f0, B->f[i][1] = f1, B->f[i][2] = f2;
     B->t[i][0] = t0, B->t[i][1] = t1, B->t[i][2] = t2;
   }
+}
+
+/* Completes every ball's force over the pair chunks (on the threads, split
+ * as the pair phase was), then sums clump members into their clumps. */
+static void
+gather(HdemSim *sim)
+{
+  HdemBalls *B = &sim->balls;
+  hdem_bonds_index(&sim->bonds, B->n);
+  gint64 chunks = (gint64)sim->chunks_pairs->len - 1;
+  const gint64 *b = (const gint64 *)sim->chunks_pairs->data;
+#pragma omp parallel for schedule(static) num_threads(sim->threads) if (chunks > 1)
+  for (gint64 c = 0; c < chunks; c++) gather_rows(sim, b[c], b[c + 1]);
   HdemClumps *C = &sim->clumps;
 #pragma omp parallel for schedule(static) num_threads(sim->threads) if (C->n > 256)
   for (gint64 c = 0; c < C->n; c++) {

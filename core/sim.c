@@ -134,7 +134,8 @@ hdem_sim_free(HdemSim *sim)
   g_free(sim->ball_material);
   g_free(sim->wall_material);
   g_free(sim->pair_f);
-  g_free(sim->hot);
+  g_aligned_free(sim->hot_pos);
+  g_aligned_free(sim->hot);
   g_free(sim->wall_f);
   g_free(sim->remap);
   g_free(sim->stop_reason);

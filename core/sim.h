@@ -24,12 +24,16 @@ G_BEGIN_DECLS
 #define HDEM_BATCH       256 /* contacts per model call */
 #define HDEM_MAX_HISTORY 64  /* history fields per contact */
 
-/* What the contact loops read of a ball, packed in one record so a
- * neighbour costs one or two cache lines instead of one per array. Rebuilt
- * from the ball store before every force evaluation. */
+/* What the contact loops read of a ball, packed in two records rebuilt
+ * from the ball store before every force evaluation: the test of whether a
+ * pair touches reads only the dense positions (two balls per cache line);
+ * a touching pair then reads one aligned cache line per ball of the rest. */
 typedef struct {
-  double x[3];      /* position (m) */
-  double r;         /* radius (m) */
+  double x[3]; /* position (m) */
+  double r;    /* radius (m) */
+} HdemHotPos;
+
+typedef struct {
   double v[3];      /* velocity (m/s) */
   double m;         /* mass a model sees (kg): INFINITY if prescribed, the clump's if a member */
   double w[3];      /* angular velocity (rad/s) */
@@ -164,7 +168,8 @@ struct HdemSim {
                      beyond (x_ball - pivot) x (-F) */
   GArray *chunks_pairs, *chunks_walls, *chunks_bonds; /* gint64: chunk bounds (rows or bonds) */
   gint64 pair_f_cap, wall_f_cap;
-  HdemHot *hot; /* packed copy of the balls for the contact loops */
+  HdemHotPos *hot_pos; /* packed copy of the balls for the contact loops (64-byte aligned) */
+  HdemHot *hot;
   gint64 hot_cap;
   HdemBatchBuf **batch; /* one per model (thread 0) */
 
