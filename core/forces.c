@@ -407,6 +407,7 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       if (k + 16 < L->n) __builtin_prefetch(&pos[L->j[k + 16]]);
       gint64 i = L->i[k], j = L->j[k];
       const HdemHotPos *a = &pos[i], *b = &pos[j];
+      __builtin_prefetch(&hot[j]); /* the second pass reads it if they touch */
       double dx = b->x[0] - a->x[0], dy = b->x[1] - a->x[1], dz = b->x[2] - a->x[2];
       double rs = a->r + b->r;
       gboolean hit = dx * dx + dy * dy + dz * dz < rs * rs;
@@ -423,7 +424,6 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       }
     for (gsize c = 0; c < nt; c++) {
       gint64 k = touch[c];
-      if (c + 8 < nt) __builtin_prefetch(&hot[L->j[touch[c + 8]]]);
       gint64 i = L->i[k], j = L->j[k];
       const HdemHot *a = &hot[i], *b = &hot[j];
       double dx = pos[j].x[0] - pos[i].x[0], dy = pos[j].x[1] - pos[i].x[1],
@@ -546,6 +546,16 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
  * entries whatever the number of threads, and the totals are bit-identical. */
 #define CHUNK      2048
 #define WALL_CHUNK 512 /* wall lists are short: smaller chunks, so that they split too */
+
+/* Entries per chunk of the pair list: CHUNK, larger for long lists so that
+ * fewer partners lie in another chunk (their share goes through a slot and
+ * the gather), about 64 chunks in between so the threads stay balanced. It depends
+ * on the list only, never on the number of threads. */
+static gint64
+pair_chunk(const HdemPairList *L)
+{
+  return CLAMP(L->n / 64, CHUNK, 8 * CHUNK);
+}
 
 typedef void (*PhaseFn)(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums,
                         const Pass *pass);
@@ -752,7 +762,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
-  row_chunks(&sim->nb.pairs, CHUNK, sim->chunks_pairs);
+  row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs);
   row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
   entry_chunks(sim->bonds.n, sim->chunks_bonds);
   pack_balls(sim);
@@ -843,7 +853,9 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  run_phase(sim, pairs_phase, row_chunks(&sim->nb.pairs, CHUNK, sim->chunks_pairs), &sums, &pass);
+  run_phase(sim, pairs_phase,
+            row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs), &sums,
+            &pass);
   run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls), &sums,
             &pass);
   run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);
