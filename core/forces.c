@@ -1,10 +1,13 @@
 /* forces.c — the force phase: contact geometry, batched model calls, and
  * the per-ball gather in a fixed order (DESIGN 4, "Forces").
  *
- * Every neighbour-list entry gets its result written to its own slot
- * (pair_f / wall_f); each ball then sums its slots in list order. The sum
- * therefore never depends on how entries were split into batches or
- * threads. */
+ * The pair list is cut into chunks of whole rows that depend on the list
+ * alone. A chunk adds each contact's force to its own balls directly, in
+ * entry order; a contact whose partner is a row of a later chunk writes the
+ * partner's share to a slot (pair_f), and each ball then sums its slots in
+ * list order. Wall entries work the same way (wall_f, for the wall loads),
+ * bonds always through slots. The sums therefore never depend on how the
+ * chunks were spread over threads. */
 #include "sim.h"
 
 #include "crash.h"
@@ -195,17 +198,18 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
       gint64 i = t->bi[k];
       B->f[i][0] += F[0], B->f[i][1] += F[1], B->f[i][2] += F[2];
       B->t[i][0] += Ti[0], B->t[i][1] += Ti[1], B->t[i][2] += Ti[2];
-      double *s = t->slots + 6 * k;
       if (t->kind == ENTRY_PAIR) {
         gint64 j = t->bj[k];
         if (j < t->own_end) { /* j is a row of this chunk too */
           B->f[j][0] -= F[0], B->f[j][1] -= F[1], B->f[j][2] -= F[2];
           B->t[j][0] += Tj[0], B->t[j][1] += Tj[1], B->t[j][2] += Tj[2];
         } else { /* ball j gathers it */
+          double *s = t->slots + 6 * sim->cross_entry[k];
           s[0] = F[0], s[1] = F[1], s[2] = F[2];
           s[3] = Tj[0], s[4] = Tj[1], s[5] = Tj[2];
         }
       } else {
+        double *s = t->slots + 6 * k;
         s[0] = F[0], s[1] = F[1], s[2] = F[2];
         /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) - li n x F + mj;
          * wall_loads() adds the first term */
@@ -679,6 +683,27 @@ wall_loads(HdemSim *sim)
   }
 }
 
+/* Numbers the slots of the pair entries whose partner is a row of a later
+ * chunk, in entry order (so a chunk writes its slots one after another),
+ * for each entry and each column entry. Derived from the list and its
+ * chunks, which depend on the list alone: once per rebuild. */
+static void
+cross_slots(HdemSim *sim)
+{
+  const HdemPairList *L = &sim->nb.pairs;
+  if (sim->cross_builds == sim->nb.builds) return;
+  sim->cross_entry = g_renew(int32_t, sim->cross_entry, MAX(L->n, 1));
+  sim->cross_col = g_renew(int32_t, sim->cross_col, MAX(L->n, 1));
+  gint64 n = 0, chunks = (gint64)sim->chunks_pairs->len - 1;
+  const gint64 *b = (const gint64 *)sim->chunks_pairs->data;
+  for (gint64 c = 0; c < chunks; c++)
+    for (gint64 k = L->start[b[c]]; k < L->start[b[c + 1]]; k++)
+      sim->cross_entry[k] = L->j[k] >= b[c + 1] ? (int32_t)n++ : -1;
+  for (gint64 c = 0; c < L->n; c++) sim->cross_col[c] = sim->cross_entry[L->col[c]];
+  ensure_slots(&sim->pair_f, &sim->pair_f_cap, n);
+  sim->cross_builds = sim->nb.builds;
+}
+
 /* Completes the force on balls r0 .. r1-1, the rows of one pair chunk:
  * gravity, its own rows, the column entries of the chunk's own rows and
  * its wall contacts are in already (added in entry order); here come its
@@ -690,15 +715,15 @@ gather_rows(HdemSim *sim, gint64 r0, gint64 r1)
   const HdemPairList *P = &sim->nb.pairs;
   HdemBonds *Bd = &sim->bonds;
   const double *pf = sim->pair_f, *bf = Bd->slots;
-  gint64 own = P->start[r0]; /* entries from here on are rows of this chunk */
+  const int32_t *slot = sim->cross_col;
   for (gint64 i = r0; i < r1; i++) {
     double f0 = B->f[i][0], f1 = B->f[i][1], f2 = B->f[i][2];
     double t0 = B->t[i][0], t1 = B->t[i][1], t2 = B->t[i][2];
-    /* a ball's column lists its entries in increasing order */
-    for (gint64 c = P->cstart[i]; c < P->cstart[i + 1] && P->col[c] < own; c++) {
-      gint64 k = P->col[c];
-      if (!P->touching[k]) continue;
-      const double *s = pf + 6 * k;
+    /* a ball's column lists its entries in increasing order: those from
+     * earlier chunks, which have slots, come first */
+    for (gint64 c = P->cstart[i]; c < P->cstart[i + 1] && slot[c] >= 0; c++) {
+      if (!P->touching[P->col[c]]) continue;
+      const double *s = pf + 6 * slot[c];
       f0 -= s[0], f1 -= s[1], f2 -= s[2];
       t0 += s[3], t1 += s[4], t2 += s[5];
     }
@@ -760,9 +785,9 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   if (neighbor_update(sim) && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
     sim->dt_stale = TRUE;
   sim->phase.neighbor += hdem_clock() - t0;
-  ensure_slots(&sim->pair_f, &sim->pair_f_cap, sim->nb.pairs.n);
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
   row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs);
+  cross_slots(sim);
   row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
   entry_chunks(sim->bonds.n, sim->chunks_bonds);
   pack_balls(sim);

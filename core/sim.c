@@ -84,6 +84,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->warnings = g_ptr_array_new_with_free_func(g_free);
   sim->owned = g_ptr_array_new_with_free_func(g_free);
   sim->chunks_pairs = g_array_new(FALSE, FALSE, sizeof(gint64));
+  sim->cross_builds = -1;
   sim->growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
   sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
@@ -134,6 +135,8 @@ hdem_sim_free(HdemSim *sim)
   g_free(sim->ball_material);
   g_free(sim->wall_material);
   g_free(sim->pair_f);
+  g_free(sim->cross_entry);
+  g_free(sim->cross_col);
   g_aligned_free(sim->hot_pos);
   g_aligned_free(sim->hot);
   g_free(sim->wall_f);
