@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "params.h"
+#include "ranks.h"
 #include "schema.h"
 #include "units.h"
 
@@ -393,7 +394,7 @@ hdem_calibration_run(const HdemCalibration *cal, HdemTrialFn fn, void *data, Hde
   hdem_json_end_object(j);
   if (message && !converged && ok)
     g_set_error(error, g_quark_from_static_string("hdem-calibration"), 2, "calibrate: %s", message);
-  else if (message)
+  else if (message && hdem_mpi_rank() == 0) /* every rank reaches it: say it once */
     g_printerr("hempdem: calibrate: %s\n", message);
   for (guint k = 0; k < s.trials->len; k++)
     g_array_free(g_array_index(s.trials, Trial, k).results, TRUE);

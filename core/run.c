@@ -837,7 +837,7 @@ run_trials(void *data, const double *values, gsize n, GArray **results, GError *
       g_array_append_val(owner, tt);
     }
     g_free(tdir);
-    if (!c->opt->quiet)
+    if (!c->opt->quiet && hdem_mpi_rank() == 0) /* every rank takes the same steps */
       g_printerr("hempdem: calibrate: trial %u: %s = %s\n", c->trials + (guint)t, cal->parameter,
                  value);
   }
@@ -897,9 +897,9 @@ run_calibration(const HdemRunOptions *opt, Prepared *p, const char *base, const 
     ok = FALSE;
   }
   if (e) {
-    g_printerr("hempdem: %s\n", e->message);
+    if (hdem_mpi_rank() == 0) g_printerr("hempdem: %s\n", e->message);
     g_error_free(e);
-  } else if (!opt->quiet) {
+  } else if (!opt->quiet && hdem_mpi_rank() == 0) {
     g_printerr("hempdem: calibration %s after %u trials -> %s\n", ok ? "converged" : "ended",
                c.trials, path);
   }

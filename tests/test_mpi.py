@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sweeps over MPI ranks (issue 9): `mpirun -n 2 hempdem run sweep.yaml` gives exactly
 the serial sweep's results, each member run by one rank, and a failed member is
-reported with its rank without losing the others.
+reported with its rank without losing the others; a calibration on 2 ranks runs its
+two bracketing trials at once and takes exactly the serial calibration's steps.
 
 Usage: test_mpi.py HEMPDEM TEST_PLUGIN_DIR (run by meson test; skipped, exit 77, when
 mpirun is missing or hempdem was built without MPI)."""
@@ -56,8 +57,23 @@ sweep:
 """
 
 
-def run(args, mpi=0):
-    cmd = ([MPIRUN, "-n", str(mpi)] if mpi else []) + [HEMPDEM, "run", "--quiet", *args]
+# a 13-ball fibre pulled until the stress reaches 50 MPa: kn_bar is found from the
+# elongation by false position, the two ends of the interval first
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_cli import FIBRE, elongation  # noqa: E402
+
+CALIBRATE = FIBRE + f"""calibrate:
+  parameter: bonds.b.params.kn
+  also: [bonds.b.params.ks]
+  interval: [5e12 Pa/m, 1e14 Pa/m]
+  scale: log
+  target: {{result: elongation_at_target, value: {elongation(6e-3, kn=4e13)!r}}}
+  tolerance: 0.01
+"""
+
+
+def run(args, mpi=0, quiet=True):
+    cmd = ([MPIRUN, "-n", str(mpi)] if mpi else []) + [HEMPDEM, "run"] + (["--quiet"] if quiet else []) + args
     env = dict(MPI_ENV)
     if mpi and "ASAN_OPTIONS" in env:
         # under the sanitizer build: Open MPI's components leak at MPI_Finalize and are
@@ -122,6 +138,30 @@ class MpiSweep(unittest.TestCase):
         # each member was run by one rank: m on rank m mod 2
         ranks = [m.get("rank") for m in sb["members"]]
         self.assertEqual(ranks, [0, 1, 0, 1])
+
+    def test_calibration_on_two_ranks(self):
+        cfg = self.write("calibrate.yaml", CALIBRATE)
+        a, b = os.path.join(self.tmp, "cal_serial"), os.path.join(self.tmp, "cal_mpi")
+        r = run([cfg, "--out", a, "--jobs", "1"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run([cfg, "--out", b], mpi=2, quiet=False)  # not quiet: who ran what
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        with open(os.path.join(a, "summary.json")) as f:
+            ca = json.load(f)["calibration"]
+        with open(os.path.join(b, "summary.json")) as f:
+            cb = json.load(f)["calibration"]
+        self.assertEqual(cb["status"], "converged")
+        self.assertLess(abs(cb["value"] / 4e13 - 1), 0.015)
+        # the same trials in the same order, values and results bit for bit
+        self.assertGreaterEqual(len(ca["trials"]), 3)
+        self.assertEqual(ca["trials"], cb["trials"])
+        self.assertEqual(ca["value"], cb["value"])
+        # the bracketing pair ran at once, one end on each rank; later trials one at a time
+        self.assertIn("member 1 of 2 on rank 0 -> " + os.path.join(b, "trial_000"), r.stderr)
+        self.assertIn("member 2 of 2 on rank 1 -> " + os.path.join(b, "trial_001"), r.stderr)
+        # each rank prints the search once, not once per rank
+        self.assertEqual(r.stderr.count("calibrate: trial 0:"), 1, r.stderr)
+        self.assertEqual(r.stderr.count("hempdem: calibration converged"), 1, r.stderr)
 
     def test_failed_member_keeps_the_others(self):
         cfg = self.write("nan.yaml", NAN)
