@@ -281,8 +281,29 @@ note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
   if (ratio > sim->max_overlap_warn) sums->over++;
 }
 
-/* Refreshes the packed ball records. The mass a model sees: a clump member
- * moves with its clump; a ball with prescribed velocity is infinitely heavy. */
+/* Refreshes the packed records of balls lo .. hi-1. The mass a model sees:
+ * a clump member moves with its clump; a ball with prescribed velocity is
+ * infinitely heavy. */
+static void
+pack_rows(HdemSim *sim, gint64 lo, gint64 hi)
+{
+  const HdemBalls *B = &sim->balls;
+  const double *clump_mass = sim->clumps.mass;
+  for (gint64 i = lo; i < hi; i++) {
+    HdemHot *h = &sim->hot[i];
+    memcpy(sim->hot_pos[i].x, B->x[i], sizeof sim->hot_pos[i].x);
+    sim->hot_pos[i].r = B->radius[i];
+    memcpy(h->v, B->v[i], sizeof h->v);
+    memcpy(h->w, B->w[i], sizeof h->w);
+    h->material = B->material[i];
+    h->clump = (int32_t)B->clump[i];
+    h->m = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY
+           : h->clump >= 0                        ? clump_mass[h->clump]
+                                                  : B->mass[i];
+  }
+}
+
+/* Refreshes every ball's packed records, each thread those of its balls. */
 static void
 pack_balls(HdemSim *sim)
 {
@@ -294,22 +315,14 @@ pack_balls(HdemSim *sim)
     sim->hot_pos = g_aligned_alloc((gsize)sim->hot_cap, sizeof(HdemHotPos), 64);
     sim->hot = g_aligned_alloc((gsize)sim->hot_cap, sizeof(HdemHot), 64);
   }
-  HdemHotPos *pos = sim->hot_pos;
-  HdemHot *hot = sim->hot;
-  const double *clump_mass = sim->clumps.mass;
-#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 16384)
-  for (gint64 i = 0; i < B->n; i++) {
-    HdemHot *h = &hot[i];
-    memcpy(pos[i].x, B->x[i], sizeof pos[i].x);
-    pos[i].r = B->radius[i];
-    memcpy(h->v, B->v[i], sizeof h->v);
-    memcpy(h->w, B->w[i], sizeof h->w);
-    h->material = B->material[i];
-    h->clump = (int32_t)B->clump[i];
-    h->m = (B->flags[i] & HDEM_BALL_FIX_VELOCITY) ? INFINITY
-           : h->clump >= 0                        ? clump_mass[h->clump]
-                                                  : B->mass[i];
+  gint64 nr;
+  const gint64 *r = hdem_sim_ball_ranges(sim, &nr);
+  if (!r || sim->threads == 1) {
+    pack_rows(sim, 0, B->n);
+    return;
   }
+#pragma omp parallel for schedule(static) num_threads(sim->threads)
+  for (gint64 c = 0; c < nr; c++) pack_rows(sim, r[c], r[c + 1]);
 }
 
 /* Appends one contact (entry k of the target; t = NULL: no history) to a

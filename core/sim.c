@@ -352,6 +352,16 @@ clump_members_follow(HdemSim *sim, gint64 c, gboolean positions)
 
 #define BALL_BLOCK 4096 /* balls per block of a deterministic parallel sum */
 
+const gint64 *
+hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n)
+{
+  const GArray *b = sim->chunks_pairs;
+  *n = 0;
+  if (b->len < 3 || g_array_index(b, gint64, b->len - 1) != sim->balls.n) return NULL;
+  *n = (gint64)b->len - 1;
+  return (const gint64 *)b->data;
+}
+
 typedef struct {
   HdemSim *sim;
   double h; /* half step (s) */
@@ -410,7 +420,10 @@ static gboolean
 kick(HdemSim *sim, double h)
 {
   KickCtx ctx = {sim, h};
-  double work = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kick_block, &ctx);
+  gint64 nr;
+  const gint64 *ranges = hdem_sim_ball_ranges(sim, &nr);
+  double work = ranges ? hdem_range_sum(ranges, nr, sim->threads, kick_block, &ctx)
+                       : hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kick_block, &ctx);
   double alpha = sim->damping, poison = 0.0;
   HdemClumps *C = &sim->clumps;
   for (gint64 c = 0; c < C->n; c++) {
@@ -436,13 +449,25 @@ kick(HdemSim *sim, double h)
 }
 
 static void
+drift_balls(HdemBalls *B, double dt, gint64 lo, gint64 hi)
+{
+  for (gint64 i = lo; i < hi; i++) {
+    if (B->clump[i] >= 0) continue;
+    for (int k = 0; k < 3; k++) B->x[i][k] += dt * B->v[i][k];
+  }
+}
+
+static void
 drift(HdemSim *sim, double dt)
 {
   HdemBalls *B = &sim->balls;
-#pragma omp parallel for schedule(static) num_threads(sim->threads) if (B->n > 4 * BALL_BLOCK)
-  for (gint64 i = 0; i < B->n; i++) {
-    if (B->clump[i] >= 0) continue;
-    for (int k = 0; k < 3; k++) B->x[i][k] += dt * B->v[i][k];
+  gint64 nr;
+  const gint64 *r = hdem_sim_ball_ranges(sim, &nr);
+  if (!r || sim->threads == 1) {
+    drift_balls(B, dt, 0, B->n);
+  } else {
+#pragma omp parallel for schedule(static) num_threads(sim->threads)
+    for (gint64 c = 0; c < nr; c++) drift_balls(B, dt, r[c], r[c + 1]);
   }
   HdemClumps *C = &sim->clumps;
   for (gint64 c = 0; c < C->n; c++) {

@@ -277,6 +277,13 @@ gint64 hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error)
 void hdem_sim_set_radius(HdemSim *sim, gint64 index, double radius);
 /* Index of the ball with stable id `id`, or -1. */
 gint64 hdem_sim_ball_index(const HdemSim *sim, gint64 id);
+
+/* The balls cut as the last force evaluation cut the rows of the pair list
+ * (chunks_pairs: they depend on the list alone), so that every per-ball
+ * phase of a step gives each thread the balls whose contacts it evaluates;
+ * NULL, with *n = 0, when there is one range or they no longer cover the
+ * balls. */
+const gint64 *hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n);
 /* Random non-overlapping placement of balls, and of template copies (generate.c). */
 gboolean hdem_generate(HdemSim *sim, HdemGenerate *spec, GError **error);
 gboolean hdem_place(HdemSim *sim, HdemPlace *spec, GError **error);

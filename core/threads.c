@@ -7,6 +7,24 @@
 static int default_threads;
 
 double
+hdem_range_sum(const gint64 *bounds, long n, int threads, double (*f)(void *ctx, long lo, long hi),
+               void *ctx)
+{
+  if (n <= 1 || threads <= 1) {
+    double s = 0.0;
+    for (long r = 0; r < n; r++) s += f(ctx, bounds[r], bounds[r + 1]);
+    return s;
+  }
+  double *part = g_new(double, n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long r = 0; r < n; r++) part[r] = f(ctx, bounds[r], bounds[r + 1]);
+  double s = 0.0;
+  for (long r = 0; r < n; r++) s += part[r];
+  g_free(part);
+  return s;
+}
+
+double
 hdem_block_sum(long n, long block, int threads, double (*f)(void *ctx, long lo, long hi), void *ctx)
 {
   long blocks = (n + block - 1) / block;
