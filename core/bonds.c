@@ -37,7 +37,8 @@ bonds_reserve(HdemBonds *b, gint64 need)
   b->j = g_renew(int32_t, b->j, cap);
   b->type = g_renew(int16_t, b->type, cap);
   b->status = g_renew(int32_t, b->status, cap);
-  b->slots = g_renew(double, b->slots, 9 * cap);  b->hist = g_renew(double, b->hist, (gsize)b->n_hist * cap);
+  b->slots = g_renew(double, b->slots, 9 * cap);
+  b->hist = g_renew(double, b->hist, (gsize)b->n_hist *cap);
   b->cap = cap;
 }
 

@@ -561,7 +561,10 @@ state(Ck *c, HdemSim *sim, HdemRunState *rs)
   VAR(c, "neighbor/r0", K_F64, sim->nb.r0, sim->nb.n0, 1);
   VAR(c, "neighbor/remap", K_I64, sim->remap, sim->nb.n0, 0); /* NULL: no removal pending */
   pairlist(c, "neighbor/pairs", &sim->nb.pairs, TRUE);
-  if (c->load) sim->cross_builds = -1; /* derived from the list: derive again */
+  if (c->load && !c->error) { /* derived from the list: derive again, as the run had them */
+    sim->cross_builds = -1;
+    hdem_sim_chunk_pairs(sim);
+  }
   pairlist(c, "neighbor/walls", &sim->nb.walls, FALSE);
   bonds(c, &sim->bonds);
   clumps(c, &sim->clumps);

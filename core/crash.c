@@ -22,7 +22,8 @@ put_int(char *buf, gsize size, gsize *at, int v)
   char digits[16];
   int n = 0;
   unsigned u = v < 0 ? 0u - (unsigned)v : (unsigned)v;
-  do digits[n++] = (char)('0' + u % 10); while ((u /= 10) && n < (int)sizeof digits);
+  do digits[n++] = (char)('0' + u % 10);
+  while ((u /= 10) && n < (int)sizeof digits);
   if (v < 0 && *at + 1 < size) buf[(*at)++] = '-';
   while (n > 0 && *at + 1 < size) buf[(*at)++] = digits[--n];
 }

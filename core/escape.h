@@ -4,12 +4,11 @@
  * pose at each check) and of the balls where they were at the first check,
  * enlarged on every side by its largest edge (at least 10 of the largest
  * radius; planes are unbounded and do not count, so a pile may spread on a
- * floor plane to a full box size beyond where it started). A ball beyond it, or farther than HDEM_ESCAPE_FAR from
- * the origin on any axis, has escaped: it flies on (or falls for ever) and
- * no longer takes part in the experiment. Each history sample counts them;
- * summary.json then warns with the largest count and the first time seen,
- * instead of the balls being lost silently. Balls that an outlet removes
- * are recorded by the outlet and are not escapes. */
+ * floor plane to a full box size beyond where it started). A ball beyond it, or farther than
+ * HDEM_ESCAPE_FAR from the origin on any axis, has escaped: it flies on (or falls for ever) and no
+ * longer takes part in the experiment. Each history sample counts them; summary.json then warns
+ * with the largest count and the first time seen, instead of the balls being lost silently. Balls
+ * that an outlet removes are recorded by the outlet and are not escapes. */
 #pragma once
 
 #include <glib.h>

@@ -612,6 +612,12 @@ row_chunks(const HdemPairList *L, gint64 size, GArray *bounds)
   return bounds;
 }
 
+void
+hdem_sim_chunk_pairs(HdemSim *sim)
+{
+  row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs);
+}
+
 /* Fixed chunks of CHUNK entries (bonds). */
 static GArray *
 entry_chunks(gint64 n, GArray *bounds)
@@ -799,7 +805,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
     sim->dt_stale = TRUE;
   sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
-  row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs);
+  hdem_sim_chunk_pairs(sim);
   cross_slots(sim);
   row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
   entry_chunks(sim->bonds.n, sim->chunks_bonds);
@@ -891,9 +897,8 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  run_phase(sim, pairs_phase,
-            row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->chunks_pairs), &sums,
-            &pass);
+  hdem_sim_chunk_pairs(sim);
+  run_phase(sim, pairs_phase, sim->chunks_pairs, &sums, &pass);
   run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls), &sums,
             &pass);
   run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);

@@ -18,7 +18,6 @@ sub3(const double a[3], const double b[3], double out[3])
   out[2] = a[2] - b[2];
 }
 
-
 static inline double
 clamp(double x, double lo, double hi)
 {

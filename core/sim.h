@@ -284,6 +284,8 @@ gint64 hdem_sim_ball_index(const HdemSim *sim, gint64 id);
  * NULL, with *n = 0, when there is one range or they no longer cover the
  * balls. */
 const gint64 *hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n);
+/* Cuts the rows of the pair list into chunks_pairs (forces.c). */
+void hdem_sim_chunk_pairs(HdemSim *sim);
 /* Random non-overlapping placement of balls, and of template copies (generate.c). */
 gboolean hdem_generate(HdemSim *sim, HdemGenerate *spec, GError **error);
 gboolean hdem_place(HdemSim *sim, HdemPlace *spec, GError **error);

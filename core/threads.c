@@ -28,17 +28,10 @@ double
 hdem_block_sum(long n, long block, int threads, double (*f)(void *ctx, long lo, long hi), void *ctx)
 {
   long blocks = (n + block - 1) / block;
-  if (blocks <= 1 || threads <= 1) {
-    double s = 0.0;
-    for (long b = 0; b < blocks; b++) s += f(ctx, b * block, MIN(n, (b + 1) * block));
-    return s;
-  }
-  double *part = g_new(double, blocks);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long b = 0; b < blocks; b++) part[b] = f(ctx, b * block, MIN(n, (b + 1) * block));
-  double s = 0.0;
-  for (long b = 0; b < blocks; b++) s += part[b];
-  g_free(part);
+  gint64 *bounds = g_new(gint64, blocks + 1);
+  for (long b = 0; b <= blocks; b++) bounds[b] = MIN(n, b * block);
+  double s = hdem_range_sum(bounds, blocks, threads, f, ctx);
+  g_free(bounds);
   return s;
 }
 

@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TENSILE = os.path.join(HERE, "configs", "checkpoint", "tensile.yaml")
 SHEAR = os.path.join(HERE, "configs", "checkpoint", "shear.yaml")
 SCENE = os.path.join(HERE, "configs", "checkpoint", "scene.yaml")
+POUR = os.path.join(HERE, "configs", "checkpoint", "pour.yaml")
 THREADS = "2"
 SLOW = "machine.params.pull_velocity=0.1 m/s"  # ~86000 steps: time to send a signal
 
@@ -143,6 +144,25 @@ class StopAndResume(Base):
             self.assertGreater(s["bonds"], 0)
             self.assertGreater(s["results"]["outflow.passed.count"]["value"], 0)
             self.assertGreater(self.assertSameRun(full, part), 300)
+
+    def test_damped_pour_over_several_chunks(self):
+        """A bed with several pair chunks (slots for the partners in later chunks,
+        per-chunk sums of the damping work) resumes bit for bit."""
+        with tempfile.TemporaryDirectory() as tmp:
+            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+            r = run(POUR, full)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            s = summary(full)
+            # more list entries than two chunks of 2048: the sums run over chunks
+            self.assertGreater(s["memory"]["neighbor_entries"], 2 * 2048)
+            r = run(POUR, part, "--stop-at-step", "700")
+            self.assertEqual(r.returncode, 130, r.stderr)
+            r = resume(part)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(os.path.join(part, "results.h5"), "r") as f:
+                damping = f["histories/damping"][:, 1]
+            self.assertGreater(damping[-1], 0.0)
+            self.assertGreater(self.assertSameRun(full, part), 10)
 
     def test_refusals(self):
         with tempfile.TemporaryDirectory() as tmp:
