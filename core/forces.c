@@ -704,13 +704,11 @@ wall_loads(HdemSim *sim)
 
 /* Numbers the slots of the pair entries whose partner is a row of a later
  * chunk, in entry order (so a chunk writes its slots one after another),
- * for each entry and each column entry. Derived from the list and its
- * chunks, which depend on the list alone: once per rebuild. */
+ * for each entry and each column entry. */
 static void
 cross_slots(HdemSim *sim)
 {
   const HdemPairList *L = &sim->nb.pairs;
-  if (sim->cross_builds == sim->nb.builds) return;
   sim->cross_entry = g_renew(int32_t, sim->cross_entry, MAX(L->n, 1));
   sim->cross_col = g_renew(int32_t, sim->cross_col, MAX(L->n, 1));
   gint64 n = 0, chunks = (gint64)sim->chunks_pairs->len - 1;
@@ -720,7 +718,23 @@ cross_slots(HdemSim *sim)
       sim->cross_entry[k] = L->j[k] >= b[c + 1] ? (int32_t)n++ : -1;
   for (gint64 c = 0; c < L->n; c++) sim->cross_col[c] = sim->cross_entry[L->col[c]];
   ensure_slots(&sim->pair_f, &sim->pair_f_cap, n);
-  sim->cross_builds = sim->nb.builds;
+}
+
+/* The chunks of both lists and the cross slots: they depend on the lists
+ * alone, so they are cut again only when a list was rebuilt. */
+static void
+cut_chunks(HdemSim *sim)
+{
+  if (sim->chunks_builds != sim->nb.builds) {
+    hdem_sim_chunk_pairs(sim);
+    cross_slots(sim);
+    sim->chunks_builds = sim->nb.builds;
+    sim->chunks_wall_builds = -1; /* a full rebuild renews the ball-wall list too */
+  }
+  if (sim->chunks_wall_builds != sim->nb.wall_builds) {
+    row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
+    sim->chunks_wall_builds = sim->nb.wall_builds;
+  }
 }
 
 /* Completes the force on balls r0 .. r1-1, the rows of one pair chunk:
@@ -805,9 +819,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
     sim->dt_stale = TRUE;
   sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
-  hdem_sim_chunk_pairs(sim);
-  cross_slots(sim);
-  row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls);
+  cut_chunks(sim);
   entry_chunks(sim->bonds.n, sim->chunks_bonds);
   pack_balls(sim);
 
@@ -897,10 +909,9 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
   ForceSums sums = {0};
-  hdem_sim_chunk_pairs(sim);
+  cut_chunks(sim);
   run_phase(sim, pairs_phase, sim->chunks_pairs, &sums, &pass);
-  run_phase(sim, walls_phase, row_chunks(&sim->nb.walls, WALL_CHUNK, sim->chunks_walls), &sums,
-            &pass);
+  run_phase(sim, walls_phase, sim->chunks_walls, &sums, &pass);
   run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {

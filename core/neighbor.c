@@ -52,6 +52,9 @@ hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const Hd
   for (guint k = 0; k < w->bodies->len; k++)
     moved = MAX(moved, hdem_walls_body(w, (gint32)k)->moved);
   double max_ball = 0.0, max_wall = 0.0; /* since the full / the ball-wall build (m) */
+#pragma omp parallel for schedule(static) reduction(max                                            \
+                                                    : max_ball, max_wall)                          \
+    num_threads(nb->threads) if (nb->threads > 1 && b->n > 4096)
   for (gint64 i = 0; i < b->n; i++) {
     double grown = MAX(0.0, b->radius[i] - nb->r0[i]);
     double dx = b->x[i][0] - nb->x0[i][0];

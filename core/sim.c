@@ -84,7 +84,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->warnings = g_ptr_array_new_with_free_func(g_free);
   sim->owned = g_ptr_array_new_with_free_func(g_free);
   sim->chunks_pairs = g_array_new(FALSE, FALSE, sizeof(gint64));
-  sim->cross_builds = -1;
+  sim->chunks_builds = sim->chunks_wall_builds = -1;
   sim->growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
   sim->chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));

@@ -166,9 +166,10 @@ struct HdemSim {
   double *pair_f;       /* 6 per cross entry (a partner in a later chunk): F on i, moment on j */
   int32_t *cross_entry; /* per pair entry: its slot in pair_f, -1 if the partner is in its chunk */
   int32_t *cross_col;   /* per column entry of the pair list: the slot of that entry, or -1 */
-  gint64 cross_builds;  /* nb.builds the two were derived for, -1: none (restored, new) */
-  double *wall_f;       /* 6 per ball-wall entry: F on the ball, moment on the wall
-                           beyond (x_ball - pivot) x (-F) */
+  gint64 chunks_builds; /* nb.builds the pair chunks and cross slots were cut for, -1: none */
+  gint64 chunks_wall_builds; /* nb.wall_builds the wall chunks were cut for, -1: none */
+  double *wall_f;            /* 6 per ball-wall entry: F on the ball, moment on the wall
+                                beyond (x_ball - pivot) x (-F) */
   GArray *chunks_pairs, *chunks_walls, *chunks_bonds; /* gint64: chunk bounds (rows or bonds) */
   gint64 pair_f_cap, wall_f_cap;
   HdemHotPos *hot_pos; /* packed copy of the balls for the contact loops (64-byte aligned) */
