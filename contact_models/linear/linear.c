@@ -145,62 +145,91 @@ fail:
   return HDEM_ERROR;
 }
 
-/* Reduced mass; a wall or a fixed ball (INFINITY) leaves the other's mass. */
+/* Reduced mass; a wall or a fixed ball (INFINITY) leaves the other's mass,
+ * two of them none. Selects, not branches: the contact loop vectorises. */
 static inline double
 reduced_mass(double mi, double mj)
 {
-  if (isinf(mi)) return isinf(mj) ? 0.0 : mj;
-  if (isinf(mj)) return mi;
-  return mi * mj / (mi + mj);
+  double m = mi * mj / (mi + mj);
+  return mi == INFINITY ? (mj == INFINITY ? 0.0 : mj) : (mj == INFINITY ? mi : m);
+}
+
+/* The contact loop, written without branches (selects only) so that the
+ * compiler vectorises it; `lost` and `energy` are constants at each call, so
+ * every variant gets its own loop (as in hertz_mindlin). */
+static inline __attribute__((always_inline)) void
+linear_kernel(const Linear *self, const HdemContactBatch *b, const int lost, const int energy)
+{
+  /* the arrays of a batch never overlap: restrict and ivdep tell the vectoriser */
+  double *restrict hx = b->history[0], *restrict hy = b->history[1], *restrict hz = b->history[2];
+  const double *restrict bnx = b->nx, *restrict bny = b->ny, *restrict bnz = b->nz;
+  const double *restrict bvx = b->vx, *restrict bvy = b->vy, *restrict bvz = b->vz;
+  const double *restrict ov = b->overlap, *restrict mi = b->mass_i, *restrict mj = b->mass_j;
+  const int32_t *restrict pair = b->pair;
+  double *restrict fx = b->fx, *restrict fy = b->fy, *restrict fz = b->fz;
+  double *restrict e_out = b->energy, *restrict lost_out = b->dissipation;
+  const LinearPair *restrict pairs = self->pairs;
+  const double dt = b->dt;
+  const size_t n = b->n;
+#pragma GCC ivdep
+  for (size_t c = 0; c < n; c++) {
+    const LinearPair *q = &pairs[pair[c]];
+    double nx = bnx[c], ny = bny[c], nz = bnz[c];
+    double fn = q->kn * ov[c];
+    double vx = bvx[c], vy = bvy[c], vz = bvz[c];
+    double vn = vx * nx + vy * ny + vz * nz;
+    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+
+    /* rotate the stored shear force into the current tangent plane, keeping its size */
+    double sx = hx[c], sy = hy[c], sz = hz[c];
+    double old2 = sx * sx + sy * sy + sz * sz;
+    double sn = sx * nx + sy * ny + sz * nz;
+    sx -= sn * nx, sy -= sn * ny, sz -= sn * nz;
+    double new2 = sx * sx + sy * sy + sz * sz;
+    double turn = sqrt(old2 / (new2 > 0.0 ? new2 : 1.0));
+    turn = new2 > 0.0 ? turn : 1.0;
+    sx = sx * turn - q->ks * tx * dt;
+    sy = sy * turn - q->ks * ty * dt;
+    sz = sz * turn - q->ks * tz * dt;
+
+    double m = reduced_mass(mi[c], mj[c]);
+    double cn = 2.0 * q->bn * sqrt(m * q->kn), cs = 2.0 * q->bs * sqrt(m * q->ks);
+    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
+    double s = sqrt(s2);
+    double kss = q->ks > 0.0 ? q->ks : 1.0;
+    /* slipping: cut to the Coulomb limit; the shear dashpot acts only while stuck */
+    double scale = s2 > cap * cap ? cap / (s > 0.0 ? s : 1.0) : 1.0;
+    double work = cap * (s - cap) / kss; /* of the slip increment; computed either way: a select
+                                          * vectorises, a branch does not */
+    double slip_work = (s2 > cap * cap) & (q->ks > 0.0) ? work : 0.0;
+    double dashpot = cs * (tx * tx + ty * ty + tz * tz) * dt;
+    double csd = s2 > cap * cap ? 0.0 : cs;
+    sx *= scale, sy *= scale, sz *= scale;
+    hx[c] = sx, hy[c] = sy, hz[c] = sz;
+    double fnt = fn + cn * vn; /* total normal force pushing i away from j */
+    fx[c] = -fnt * nx + sx - csd * tx;
+    fy[c] = -fnt * ny + sy - csd * ty;
+    fz[c] = -fnt * nz + sz - csd * tz;
+    if (lost) lost_out[c] = cn * vn * vn * dt + (s2 > cap * cap ? slip_work : dashpot);
+    /* stored: Fn^2 / 2 Kn + Fs^2 / 2 Ks, with |Fs|^2 = s2 or, slipping, cap^2 */
+    double e_n = fn * fn / (q->kn > 0.0 ? q->kn : 1.0),
+           e_s = (s2 > cap * cap ? cap * cap : s2) / kss;
+    if (energy) e_out[c] = 0.5 * ((q->kn > 0.0 ? e_n : 0.0) + (q->ks > 0.0 ? e_s : 0.0));
+  }
 }
 
 static void
 linear_compute(void *data, const HdemContactBatch *b)
 {
   const Linear *self = data;
-  double *hx = b->history[0], *hy = b->history[1], *hz = b->history[2];
-  for (size_t c = 0; c < b->n; c++) {
-    const LinearPair *q = &self->pairs[b->pair[c]];
-    double nx = b->nx[c], ny = b->ny[c], nz = b->nz[c];
-    double fn = q->kn * b->overlap[c];
-    double vx = b->vx[c], vy = b->vy[c], vz = b->vz[c];
-    double vn = vx * nx + vy * ny + vz * nz;
-    double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
-
-    /* rotate the stored shear force into the current tangent plane */
-    double sx = hx[c], sy = hy[c], sz = hz[c];
-    double old2 = sx * sx + sy * sy + sz * sz;
-    double sn = sx * nx + sy * ny + sz * nz;
-    sx -= sn * nx, sy -= sn * ny, sz -= sn * nz;
-    double new2 = sx * sx + sy * sy + sz * sz;
-    if (new2 > 0.0) {
-      double r = sqrt(old2 / new2);
-      sx *= r, sy *= r, sz *= r;
-    }
-    double dt = b->dt;
-    sx -= q->ks * tx * dt, sy -= q->ks * ty * dt, sz -= q->ks * tz * dt;
-
-    double m = reduced_mass(b->mass_i[c], b->mass_j[c]);
-    double cn = 2.0 * q->bn * sqrt(m * q->kn), cs = 2.0 * q->bs * sqrt(m * q->ks);
-    double lost = cn * vn * vn * dt;
-    double s2 = sx * sx + sy * sy + sz * sz, cap = q->mu * fn;
-    double dx = 0, dy = 0, dz = 0; /* shear dashpot force */
-    if (s2 > cap * cap) {
-      double s = sqrt(s2), r = cap / s;
-      lost += cap * (s - cap) / q->ks; /* work of the slip increment */
-      sx *= r, sy *= r, sz *= r;
-    } else {
-      dx = -cs * tx, dy = -cs * ty, dz = -cs * tz;
-      lost += cs * (tx * tx + ty * ty + tz * tz) * dt;
-    }
-    hx[c] = sx, hy[c] = sy, hz[c] = sz;
-    double fnt = fn + cn * vn; /* total normal force pushing i away from j */
-    b->fx[c] = -fnt * nx + sx + dx;
-    b->fy[c] = -fnt * ny + sy + dy;
-    b->fz[c] = -fnt * nz + sz + dz;
-    b->dissipation[c] = lost;
-    if (b->energy) b->energy[c] = 0.5 * (fn * fn / q->kn + (sx * sx + sy * sy + sz * sz) / q->ks);
-  }
+  if (b->dissipation && b->energy)
+    linear_kernel(self, b, 1, 1);
+  else if (b->dissipation)
+    linear_kernel(self, b, 1, 0);
+  else if (b->energy)
+    linear_kernel(self, b, 0, 1);
+  else
+    linear_kernel(self, b, 0, 0);
 }
 
 static void
