@@ -172,8 +172,8 @@ struct HdemSim {
                                 beyond (x_ball - pivot) x (-F) */
   GArray *chunks_pairs, *chunks_walls, *chunks_bonds; /* gint64: chunk bounds (rows or bonds) */
   gint64 pair_f_cap, wall_f_cap;
-  HdemHotPos *hot_pos; /* packed copy of the balls for the contact loops (64-byte aligned) */
-  HdemHot *hot;
+  HdemHotPos *hot_pos; /* packed copy of the balls for the contact loops: positions, radii */
+  HdemHot *hot;        /* and the rest (motion, mass, material, clump); both 64-byte aligned */
   gint64 hot_cap;
   HdemBatchBuf **batch; /* one per model (thread 0) */
 
