@@ -129,6 +129,18 @@ fix(Ck *c, const char *name, Kind k, void *p, gsize bytes)
 }
 #define FIX(c, name, k, var) fix((c), (name), (k), &(var), sizeof(var))
 
+/* A count the resumed experiment rebuilds itself (`have`): saved, or on
+ * load required to equal the stored one ("NAME: N stored, but WHOSE HAVE
+ * WHY"). FALSE once the checkpoint has failed. */
+static gboolean
+same_count(Ck *c, const char *name, guint have, const char *whose, const char *why)
+{
+  guint n = have;
+  FIX(c, name, K_U32, n);
+  if (c->load && n != have) ck_fail(c, "%s: %u stored, but %s %u%s", name, n, whose, have, why);
+  return !c->error;
+}
+
 /* A variable-length array of elements of `es` bytes: saves n of them from
  * *pp (nothing when *pp is NULL); loading reallocates *pp to
  * MAX(stored, min_alloc, 1) elements and returns the stored count. When
@@ -256,10 +268,7 @@ pairlist(Ck *c, const char *prefix, HdemPairList *l, gboolean symmetric)
 #define NAME(s) (g_snprintf(name, sizeof name, "%s/%s", prefix, s), name)
   FIX(c, NAME("n_rows"), K_I64, l->n_rows);
   FIX(c, NAME("n"), K_I64, l->n);
-  guint nh = l->n_hist;
-  FIX(c, NAME("n_hist"), K_U32, nh);
-  if (c->load && nh != l->n_hist && !c->error)
-    ck_fail(c, "%s: %u history fields stored, the contact models have %u", prefix, nh, l->n_hist);
+  same_count(c, NAME("n_hist"), l->n_hist, "the contact models have history fields:", "");
   VAR(c, NAME("start"), K_I64, l->start, l->n_rows + 1, 1);
   VAR(c, NAME("j"), K_I32, l->j, l->n, 1);
   VAR(c, NAME("i"), K_I32, l->i, l->n, 1);
@@ -311,10 +320,7 @@ bonds(Ck *c, HdemBonds *Bd)
 {
   FIX(c, "bonds/n", K_I64, Bd->n);
   FIX(c, "bonds/installed", K_I64, Bd->installed);
-  guint nh = Bd->n_hist;
-  FIX(c, "bonds/n_hist", K_U32, nh);
-  if (c->load && nh != Bd->n_hist && !c->error)
-    ck_fail(c, "bonds: %u history fields stored, the bond models have %u", nh, Bd->n_hist);
+  same_count(c, "bonds/n_hist", Bd->n_hist, "the bond models have history fields:", "");
   gint64 n = Bd->n, cap = MAX(n, 1);
   VAR(c, "bonds/i", K_I32, Bd->i, n, cap);
   VAR(c, "bonds/j", K_I32, Bd->j, n, cap);
@@ -355,23 +361,12 @@ clumps(Ck *c, HdemClumps *C)
 static void
 walls(Ck *c, HdemWalls *W)
 {
-  guint nb = W->bodies->len;
-  FIX(c, "walls/bodies", K_U32, nb);
-  if (c->load && nb != W->bodies->len && !c->error) {
-    ck_fail(c,
-            "%u wall bodies stored, the machine built %u (walls added during a run cannot be "
-            "resumed)",
-            nb, W->bodies->len);
+  if (!same_count(c, "walls/bodies", W->bodies->len, "the machine built",
+                  " (walls added during a run cannot be resumed)") ||
+      !same_count(c, "walls/primitives", W->prims->len, "the machine built", ""))
     return;
-  }
-  guint np = W->prims->len;
-  FIX(c, "walls/primitives", K_U32, np);
-  if (c->load && np != W->prims->len && !c->error) {
-    ck_fail(c, "%u wall primitives stored, the machine built %u", np, W->prims->len);
-    return;
-  }
   garray(c, "walls/prims", K_U8, W->prims);
-  for (guint b = 0; b < nb && !c->error; b++) {
+  for (guint b = 0; b < W->bodies->len && !c->error; b++) {
     HdemWall *body = hdem_walls_body(W, (gint32)b);
     char name[64];
     HdemWall s = *body;
@@ -444,14 +439,9 @@ static void
 outflow(Ck *c, HdemSim *sim)
 {
   guint n = sim->outlets->len;
-  FIX(c, "outflow/outlets", K_U32, n);
-  if (c->load && n != sim->outlets->len && !c->error) {
-    ck_fail(c,
-            "%u outlets stored, the experiment has %u (outlets added during a run cannot be "
-            "resumed)",
-            n, sim->outlets->len);
+  if (!same_count(c, "outflow/outlets", n, "the experiment has",
+                  " (outlets added during a run cannot be resumed)"))
     return;
-  }
   for (guint k = 0; k < n && !c->error; k++) {
     HdemOutletState *o = &g_array_index(sim->outlets, HdemOutletState, k);
     char name[64];
@@ -474,11 +464,7 @@ static void
 histories(Ck *c, HdemSim *sim)
 {
   guint n = sim->histories->len;
-  FIX(c, "histories/count", K_U32, n);
-  if (c->load && n != sim->histories->len && !c->error) {
-    ck_fail(c, "%u histories stored, the experiment records %u", n, sim->histories->len);
-    return;
-  }
+  if (!same_count(c, "histories/count", n, "the experiment records", "")) return;
   GPtrArray *names = g_ptr_array_new_with_free_func(g_free);
   for (guint k = 0; k < n; k++)
     g_ptr_array_add(names, g_strdup(((HdemHistory *)g_ptr_array_index(sim->histories, k))->name));

@@ -19,6 +19,9 @@ import unittest
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_cli import NAN_AT_500  # noqa: E402
+
 HEMPDEM = None
 TEST_PLUGINS = None
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -79,17 +82,23 @@ class Base(unittest.TestCase):
             self.assertEqual(sa.get(k), sb.get(k), f"summary.json {k}")
         return len(da)
 
+    def full_and_stopped(self, tmp, config, step):
+        """Runs `config` in one go into tmp/full and stopped after `step` into
+        tmp/part; returns both directories."""
+        full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
+        r = run(config, full)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run(config, part, "--stop-at-step", str(step))
+        self.assertEqual(r.returncode, 130, r.stderr)
+        return full, part
+
 
 class StopAndResume(Base):
     def test_tensile_bonds_break_after_resume(self):
         """(a) Stopped at step 5000, long before the first bond breaks (step ~17300),
         resumed: the breaks, the loading curve and the final state are the same."""
         with tempfile.TemporaryDirectory() as tmp:
-            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
-            r = run(TENSILE, full)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            r = run(TENSILE, part, "--stop-at-step", "5000")
-            self.assertEqual(r.returncode, 130, r.stderr)
+            full, part = self.full_and_stopped(tmp, TENSILE, 5000)
             s = summary(part)
             self.assertEqual((s["status"], s["steps"]), ("stopped", 5000))
             self.assertEqual(s["bonds"], 10)  # nothing broken yet
@@ -132,11 +141,7 @@ class StopAndResume(Base):
         after the resume (the release bonds land in arrays restored empty), a
         moving wall and an outlet recording pieces before and after the stop."""
         with tempfile.TemporaryDirectory() as tmp:
-            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
-            r = run(SCENE, full)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            r = run(SCENE, part, "--stop-at-step", "1500")
-            self.assertEqual(r.returncode, 130, r.stderr)
+            full, part = self.full_and_stopped(tmp, SCENE, 1500)
             self.assertEqual(summary(part)["bonds"], 0)
             r = resume(part)
             self.assertEqual(r.returncode, 0, r.stderr)
@@ -149,14 +154,9 @@ class StopAndResume(Base):
         """A bed with several pair chunks (slots for the partners in later chunks,
         per-chunk sums of the damping work) resumes bit for bit."""
         with tempfile.TemporaryDirectory() as tmp:
-            full, part = os.path.join(tmp, "full"), os.path.join(tmp, "part")
-            r = run(POUR, full)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            s = summary(full)
+            full, part = self.full_and_stopped(tmp, POUR, 700)
             # more list entries than two chunks of 2048: the sums run over chunks
-            self.assertGreater(s["memory"]["neighbor_entries"], 2 * 2048)
-            r = run(POUR, part, "--stop-at-step", "700")
-            self.assertEqual(r.returncode, 130, r.stderr)
+            self.assertGreater(summary(full)["memory"]["neighbor_entries"], 2 * 2048)
             r = resume(part)
             self.assertEqual(r.returncode, 0, r.stderr)
             with h5py.File(os.path.join(part, "results.h5"), "r") as f:
@@ -260,12 +260,7 @@ class Machines(Base):
         with tempfile.TemporaryDirectory() as tmp:
             cfg = os.path.join(tmp, "nan.yaml")
             with open(cfg, "w") as f:
-                f.write("hempdem: 1\n"
-                        "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m}}\n"
-                        "contacts: [{between: [a, a], model: linear}]\n"
-                        "solver: {duration: 1 s, gravity: [0, 0, -9.81]}\n"
-                        "machine: {plugin: nan_injector, params: {step: 500, material: a}}\n"
-                        "output: {history_every: 10, checkpoint_every: 200}\n")
+                f.write(NAN_AT_500 + "output: {history_every: 10, checkpoint_every: 200}\n")
             out = os.path.join(tmp, "out")
             r = hempdem("run", "-q", cfg, "--out", out, "--plugin-path", TEST_PLUGINS)
             self.assertEqual(r.returncode, 1, r.stderr)

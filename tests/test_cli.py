@@ -178,11 +178,7 @@ class Runs(unittest.TestCase):
         out = os.path.join(self.out, "nan")
         cfg = os.path.join(self.out, "nan.yaml")
         with open(cfg, "w") as f:
-            f.write("hempdem: 1\n"
-                    "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m}}\n"
-                    "contacts: [{between: [a, a], model: linear}]\n"
-                    "solver: {duration: 1 s, gravity: [0, 0, -9.81]}\n"
-                    "machine: {plugin: nan_injector, params: {step: 500, material: a}}\n"
+            f.write(NAN_AT_500 +
                     "histories: [{name: vz, quantity: ball.velocity, id: 0, component: z}]\n"
                     "output: {history_every: 10}\n")
         r = hempdem("run", "--quiet", cfg, "--out", out, "--plugin-path", TEST_PLUGINS)
@@ -254,6 +250,13 @@ machine: {plugin: tensile_tester, params: {length: 6 mm, diameter: 0.5 mm, mater
           bond: b, pull_velocity: 0.05 m/s, target_stress: 50 MPa}}
 """
 KN_TRUE = 2e13
+
+# A ball that the test machine nan_injector (tests/plugins) poisons at step 500.
+NAN_AT_500 = ("hempdem: 1\n"
+              "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m}}\n"
+              "contacts: [{between: [a, a], model: linear}]\n"
+              "solver: {duration: 1 s, gravity: [0, 0, -9.81]}\n"
+              "machine: {plugin: nan_injector, params: {step: 500, material: a}}\n")
 
 
 def elongation(length, kn=KN_TRUE, d=0.5e-3, target=50e6):

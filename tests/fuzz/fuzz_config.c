@@ -90,20 +90,14 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   ok = ok && (dirs = hdem_experiment_plugin_dirs(root, FUZZ_FILE, &e)) != NULL;
   ok = ok && (members = hdem_sweep_expand(root, &e)) != NULL;
   guint n = ok ? MIN(members->len, FUZZ_MEMBERS) : 0;
-  for (guint m = 0; ok && m < n; m++) {
-    const HdemSweepMember *mem = g_ptr_array_index(members, m);
-    HdemSim *sim =
-        hdem_experiment_setup(hdem_node_copy(mem->config), FUZZ_FILE, registry, FALSE, &e);
-    ok = sim != NULL;
-    hdem_sim_free(sim);
-  }
-  for (guint m = 0; ok && m < n; m++) {
-    const HdemSweepMember *mem = g_ptr_array_index(members, m);
-    HdemSim *sim =
-        hdem_experiment_setup(hdem_node_copy(mem->config), FUZZ_FILE, registry, TRUE, &e);
-    ok = sim != NULL;
-    hdem_sim_free(sim);
-  }
+  for (int build = 0; build < 2; build++) /* every member checked, then every member built */
+    for (guint m = 0; ok && m < n; m++) {
+      const HdemSweepMember *mem = g_ptr_array_index(members, m);
+      HdemSim *sim =
+          hdem_experiment_setup(hdem_node_copy(mem->config), FUZZ_FILE, registry, build, &e);
+      ok = sim != NULL;
+      hdem_sim_free(sim);
+    }
   if (!ok) {
     check_message(e);
     g_error_free(e);
