@@ -117,6 +117,33 @@ test_sliding(void)
   hdem_sim_free(sim);
 }
 
+/* Without shear springs (ks = 0 on both sides) a contact carries no shear
+ * force whatever the friction: a ball set sliding on a plane keeps its
+ * speed and does not spin, and the contact's energies stay finite. */
+static void
+test_no_shear_spring(void)
+{
+  HdemSim *sim =
+      test_sim("hempdem: 1\n"
+               "materials: {a: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 0 N/m, friction: 0.4},\n"
+               "            w: {kn: 5e4 N/m, ks: 0 N/m, friction: 1.0}}\n"
+               "contacts: [{between: [a, w], model: linear, params: {damping_normal: 0.3}}]\n"
+               "solver: {gravity: [0, 0, -9.81], duration: 1 s, timestep: 2e-7 s}\n"
+               "machine: {plugin: scene, params: {\n"
+               "  walls: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: w}],\n"
+               "  balls: [{position: [0, 0, 0.99961 mm], radius: 1 mm, material: a}]}}\n");
+  sim->want_energy = TRUE;
+  test_step(sim, 20000); /* settle on the plane */
+  sim->balls.v[0][0] = 0.2;
+  test_step(sim, 20000); /* 4 ms: with a shear spring, mu g slows it by 0.016 m/s */
+  g_assert_cmpint(sim->contacts, ==, 1);
+  g_assert_cmpfloat(fabs(sim->balls.v[0][0] - 0.2), <, 1e-9);
+  g_assert_cmpfloat(fabs(sim->balls.w[0][1]), <, 1e-9);
+  g_assert_true(isfinite(sim->e_strain) && sim->e_strain > 0.0); /* the normal spring */
+  g_assert_true(isfinite(sim->e_contact_dissipation));
+  hdem_sim_free(sim);
+}
+
 /* Frictionless, undamped balls bouncing in a box under gravity: kinetic +
  * strain + potential energy is conserved within 0.1 % over 10^4 steps. With
  * friction, the books still balance once slip dissipation is counted. */
@@ -216,6 +243,7 @@ main(int argc, char **argv)
   g_test_add_func("/linear/normal-impact", test_normal_impact);
   g_test_add_func("/linear/rest-on-plane", test_rest_on_plane);
   g_test_add_func("/linear/sliding", test_sliding);
+  g_test_add_func("/linear/no-shear-spring", test_no_shear_spring);
   g_test_add_func("/linear/energy", test_energy);
   g_test_add_func("/linear/shear-history-rebuild", test_shear_history_rebuild);
   return g_test_run();

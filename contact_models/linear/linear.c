@@ -68,10 +68,11 @@ linear_destroy(void *data)
   host->free(self);
 }
 
+/* Two springs in series; two springs of no stiffness have none (not 0/0). */
 static double
 series(double a, double b)
 {
-  return a * b / (a + b);
+  return a + b > 0.0 ? a * b / (a + b) : 0.0;
 }
 
 /* A material value of a ball (required unless overridden) or of a wall
