@@ -36,8 +36,8 @@ hdem_balls_clear(HdemBalls *b)
 
 #define GROW(field, cap) (b->field = g_realloc_n(b->field, (cap), sizeof *b->field))
 
-static void
-balls_reserve(HdemBalls *b, gint64 need)
+void
+hdem_balls_reserve(HdemBalls *b, gint64 need)
 {
   if (need <= b->cap) return;
   gint64 cap = MAX(need, MAX(64, b->cap * 2));
@@ -65,7 +65,7 @@ balls_reserve(HdemBalls *b, gint64 need)
 gint64
 hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, int32_t material)
 {
-  balls_reserve(b, b->n + 1);
+  hdem_balls_reserve(b, b->n + 1);
   gint64 i = b->n++;
   if (b->next_id >= b->index_cap) {
     b->index_cap = MAX(64, 2 * b->index_cap);
@@ -83,6 +83,26 @@ hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass, i
   b->clump[i] = -1;
   b->flags[i] = 0;
   b->pclass[i] = -1;
+  b->doomed[i] = FALSE;
+  return i;
+}
+
+gint64
+hdem_balls_insert(HdemBalls *b, gint64 id)
+{
+  hdem_balls_reserve(b, b->n + 1);
+  if (id >= b->index_cap) {
+    gint64 cap = MAX(id + 1, MAX(64, 2 * b->index_cap));
+    b->index_of = g_renew(gint64, b->index_of, cap);
+    for (gint64 k = b->index_cap; k < cap; k++) b->index_of[k] = -1;
+    b->index_cap = cap;
+  }
+  for (gint64 k = b->next_id; k <= id; k++) b->index_of[k] = -1;
+  b->next_id = MAX(b->next_id, id + 1);
+  gint64 i = b->n++;
+  b->index_of[id] = i;
+  b->id[i] = id;
+  b->clump[i] = -1;
   b->doomed[i] = FALSE;
   return i;
 }

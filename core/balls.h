@@ -49,6 +49,11 @@ hdem_balls_set_mass(HdemBalls *b, gint64 i, double mass, double radius)
 /* Appends a ball with zero velocity and the given geometry; returns its index. */
 gint64 hdem_balls_append(HdemBalls *b, const double x[3], double radius, double mass,
                          int32_t material);
+/* Makes room for `need` balls. */
+void hdem_balls_reserve(HdemBalls *b, gint64 need);
+/* Appends an empty slot for a ball with the given id (a ball arriving from
+ * another rank); the caller fills its fields. Returns its index. */
+gint64 hdem_balls_insert(HdemBalls *b, gint64 id);
 /* Removes the balls marked doomed, keeping the order of the others. Writes
  * old->new index (or -1) into `map` (length = old n) if not NULL. */
 void hdem_balls_sweep(HdemBalls *b, gint64 *map);

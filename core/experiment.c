@@ -5,7 +5,9 @@
 #include <string.h>
 
 #include "crash.h"
+#include "domain.h"
 #include "host.h"
+#include "ranks.h"
 #include "sampler.h"
 #include "schema.h"
 #include "units.h"
@@ -447,6 +449,14 @@ default_skin(HdemSim *sim)
   sim->nb.skin = sim->balls.n ? 0.25 * sum / (double)sim->balls.n : 1e-4;
 }
 
+static gboolean decompose; /* hdem_experiment_decompose */
+
+void
+hdem_experiment_decompose(gboolean on)
+{
+  decompose = on;
+}
+
 HdemSim *
 hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *reg, gboolean build,
                       GError **error)
@@ -500,7 +510,9 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     for (int t = 0; t < sim->threads; t++)
       for (guint m = 0; m < nm; m++)
         sim->batch[(gsize)t * nm + m] = hdem_batch_new(g_ptr_array_index(sim->models, m));
-    ok = hdem_histories_setup(sim, top.histories, error) && hdem_sim_update_timestep(sim, error);
+    if (decompose && hdem_mpi_size() > 1) ok = hdem_domain_start(sim, error);
+    ok = ok && hdem_histories_setup(sim, top.histories, error) &&
+         hdem_sim_update_timestep(sim, error);
     if (ok && !(sim->dt > 0)) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                   "%s: solver.timestep: auto needs balls with a contact model; give a time step",

@@ -14,6 +14,10 @@ G_BEGIN_DECLS
 HdemSim *hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *reg,
                                gboolean build, GError **error);
 
+/* Whether the simulations set up from now on are decomposed over the MPI
+ * ranks (domain.h), when there is more than one. */
+void hdem_experiment_decompose(gboolean on);
+
 /* The `plugins:` directories of an experiment file, made absolute against
  * the file's directory (NULL-terminated; g_strfreev). */
 char **hdem_experiment_plugin_dirs(const HdemNode *root, const char *path, GError **error);

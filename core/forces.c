@@ -11,8 +11,10 @@
 #include "sim.h"
 
 #include "crash.h"
+#include "domain.h"
 #include "geometry.h"
 #include "order.h"
+#include "ranks.h"
 #include "threads.h"
 
 #include <math.h>
@@ -228,8 +230,8 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
 }
 
 /* The flip flags of the model acting between balls i and j. */
-static const gboolean *
-pair_flip(void *data, gint64 i, gint64 j)
+const gboolean *
+hdem_sim_pair_flip(void *data, gint64 i, gint64 j)
 {
   HdemSim *sim = data;
   gsize n = sim->materials.n;
@@ -257,7 +259,7 @@ neighbor_update(HdemSim *sim)
       sim->remap = perm;
     }
   }
-  hdem_neighbor_build(&sim->nb, &sim->balls, &sim->walls, sim->remap, pair_flip, sim);
+  hdem_neighbor_build(&sim->nb, &sim->balls, &sim->walls, sim->remap, hdem_sim_pair_flip, sim);
   g_clear_pointer(&sim->remap, g_free);
   return TRUE;
 }
@@ -388,7 +390,7 @@ init_rows(HdemSim *sim, gint64 r0, gint64 r1)
 {
   HdemBalls *B = &sim->balls;
   for (gint64 i = r0; i < r1; i++) {
-    double m = B->mass[i];
+    double m = i < sim->ghosts_from ? B->mass[i] : 0.0; /* a ghost's gravity is its owner's */
     for (int k = 0; k < 3; k++) {
       B->f[i][k] = m * sim->gravity[k];
       B->t[i][k] = 0.0;
@@ -693,6 +695,23 @@ wall_loads(HdemSim *sim)
     body->torque[1] += r[2] * Fw[0] - r[0] * Fw[2] + s[4];
     body->torque[2] += r[0] * Fw[1] - r[1] * Fw[0] + s[5];
   }
+  if (sim->domain) { /* the loads over all ranks */
+    double *v = g_new(double, 7 * MAX(W->bodies->len, 1));
+    for (guint b = 0; b < W->bodies->len; b++) {
+      HdemWall *body = hdem_walls_body(W, (gint32)b);
+      memcpy(v + 7 * b, body->force, 3 * sizeof(double));
+      memcpy(v + 7 * b + 3, body->torque, 3 * sizeof(double));
+      v[7 * b + 6] = (double)body->contacts;
+    }
+    hdem_mpi_reduce(v, 7 * (int)W->bodies->len, HDEM_MPI_SUM);
+    for (guint b = 0; b < W->bodies->len; b++) {
+      HdemWall *body = hdem_walls_body(W, (gint32)b);
+      memcpy(body->force, v + 7 * b, 3 * sizeof(double));
+      memcpy(body->torque, v + 7 * b + 3, 3 * sizeof(double));
+      body->contacts = (gint64)v[7 * b + 6];
+    }
+    g_free(v);
+  }
   for (guint b = 0; b < W->bodies->len; b++) {
     HdemWall *body = hdem_walls_body(W, (gint32)b);
     body->power_prev = body->power;
@@ -700,6 +719,18 @@ wall_loads(HdemSim *sim)
                     body->force[2] * body->v[2] + body->torque[0] * body->w[0] +
                     body->torque[1] * body->w[1] + body->torque[2] * body->w[2]);
   }
+}
+
+/* The sums of the ranks' contacts (domain.h). */
+static void
+reduce_sums(ForceSums *s)
+{
+  double v[8] = {s->energy,         s->bond_energy,         s->dissipation,     s->bond_released,
+                 (double)s->contacts, (double)s->pair_contacts, (double)s->over, 0.0};
+  hdem_mpi_reduce(v, 7, HDEM_MPI_SUM);
+  s->energy = v[0], s->bond_energy = v[1], s->dissipation = v[2], s->bond_released = v[3];
+  s->contacts = (gint64)v[4], s->pair_contacts = (gint64)v[5], s->over = (gint64)v[6];
+  hdem_mpi_reduce(&s->max_ratio, 1, HDEM_MPI_MAX);
 }
 
 /* Numbers the slots of the pair entries whose partner is a row of a later
@@ -815,7 +846,9 @@ hdem_sim_forces(HdemSim *sim, GError **error)
 {
   if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return FALSE;
   double t0 = hdem_clock();
-  if (neighbor_update(sim) && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
+  int rebuilt = sim->domain ? hdem_domain_begin_forces(sim, error) : neighbor_update(sim);
+  if (rebuilt < 0) return FALSE;
+  if (rebuilt && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
     sim->dt_stale = TRUE;
   sim->phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->wall_f, &sim->wall_f_cap, sim->nb.walls.n);
@@ -833,6 +866,10 @@ hdem_sim_forces(HdemSim *sim, GError **error)
     hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
   }
   gather(sim);
+  if (sim->domain) {
+    hdem_domain_end_forces(sim, TRUE);
+    reduce_sums(&sums);
+  }
   wall_loads(sim);
 
   sim->contacts = sums.contacts;
@@ -904,7 +941,10 @@ double
 hdem_sim_critical_timestep(HdemSim *sim, GError **error)
 {
   if (sim->pairs_dirty && !hdem_sim_prepare_models(sim, error)) return -1.0;
-  neighbor_update(sim);
+  if (!sim->domain)
+    neighbor_update(sim);
+  else if (hdem_domain_begin_forces(sim, error) < 0)
+    return -1.0;
   HdemBalls *B = &sim->balls;
   pack_balls(sim);
   Pass pass = {TRUE, g_new0(double, MAX(B->n, 1)), g_new0(double, MAX(B->n, 1))};
@@ -913,6 +953,11 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   run_phase(sim, pairs_phase, sim->chunks_pairs, &sums, &pass);
   run_phase(sim, walls_phase, sim->chunks_walls, &sums, &pass);
   run_phase(sim, bonds_phase, entry_chunks(sim->bonds.n, sim->chunks_bonds), &sums, &pass);
+  if (sim->domain) { /* the ghosts' stiffness goes to their owners */
+    hdem_domain_reverse_add(sim, pass.K, 1);
+    hdem_domain_reverse_add(sim, pass.Kr, 1);
+    hdem_domain_end_forces(sim, FALSE);
+  }
   double dt = HUGE_VAL;
   for (gint64 i = 0; i < B->n; i++) {
     if (B->flags[i] & HDEM_BALL_FIX_VELOCITY) continue;
@@ -925,5 +970,6 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   }
   g_free(pass.K);
   g_free(pass.Kr);
+  if (sim->domain) hdem_mpi_reduce(&dt, 1, HDEM_MPI_MIN);
   return dt;
 }

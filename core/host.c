@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "checkpoint.h"
+#include "domain.h"
 #include "cluster.h"
 #include "region.h"
 #include "screen.h"
@@ -544,13 +545,13 @@ bond_touching(HdemSim *sim, int32_t type, int64_t first, int64_t count, double g
 static int64_t
 bond_count(HdemSim *sim)
 {
-  return sim->bonds.n;
+  return (int64_t)hdem_domain_sum(sim, (double)sim->bonds.n);
 }
 
 static int64_t
 bonds_broken(HdemSim *sim)
 {
-  return sim->bonds.breaks->len;
+  return (int64_t)hdem_domain_sum(sim, (double)sim->bonds.breaks->len);
 }
 
 static int64_t
@@ -592,7 +593,8 @@ clump_release(HdemSim *sim, int64_t clump, int32_t type, double gap)
 static double
 coordination(HdemSim *sim)
 {
-  return sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0;
+  gint64 n = hdem_sim_ball_total(sim);
+  return n ? 2.0 * (double)sim->pair_contacts / (double)n : 0.0;
 }
 
 static int

@@ -4,6 +4,7 @@ core_sources = files(
   'calibrate.c',
   'checkpoint.c',
   'clumps.c',
+  'domain.c',
   'cluster.c',
   'config.c',
   'crash.c',

@@ -27,6 +27,7 @@ hdem_neighbor_init(HdemNeighbor *nb, guint n_hist_pairs, guint n_hist_walls)
   memset(nb, 0, sizeof *nb);
   nb->pairs.n_hist = n_hist_pairs;
   nb->walls.n_hist = n_hist_walls;
+  nb->ghosts_from = G_MAXINT64;
 }
 
 void
@@ -71,9 +72,9 @@ hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const Hd
   return max_wall + moved > nb->skin ? HDEM_REBUILD_WALLS : HDEM_REBUILD_NONE;
 }
 
-/* Finds entry (row, partner) in a list whose rows are sorted; -1 if absent. */
-static gint64
-pairlist_find(const HdemPairList *l, gint64 row, int32_t partner)
+/* Rows are sorted: a binary search. */
+gint64
+hdem_pairlist_find(const HdemPairList *l, gint64 row, int32_t partner)
 {
   gint64 lo = l->start[row], hi = l->start[row + 1];
   while (lo < hi) {
@@ -124,7 +125,7 @@ pairlist_install(HdemPairList *l, gint64 n_rows, GArray *row_len, GArray *partne
       swapped = TRUE;
     }
     if (ni >= n_rows) continue;
-    gint64 e = pairlist_find(&nl, ni, (int32_t)nj);
+    gint64 e = hdem_pairlist_find(&nl, ni, (int32_t)nj);
     if (e < 0) continue;
     nl.touching[e] = 1;
     const gboolean *flip = swapped && flip_fn ? flip_fn(flip_data, ni, nj) : NULL;
@@ -197,7 +198,13 @@ pair_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
 {
   const HdemNeighbor *nb = c->nb;
   const HdemBalls *b = c->b;
+  gint64 ghosts = nb->ghosts_from;
   for (gint64 i = lo; i < hi; i++) {
+    if (i >= ghosts) { /* a ghost's pairs are some other rank's, or its own ball's row */
+      gint64 none = 0;
+      g_array_append_val(lens, none);
+      continue;
+    }
     gint64 cx = cell_coord(b->x[i][0], c->h), cy = cell_coord(b->x[i][1], c->h),
            cz = cell_coord(b->x[i][2], c->h);
     /* the buckets of the 27 neighbouring cells, each visited once */
@@ -215,7 +222,7 @@ pair_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
     for (int q = 0; q < nbk; q++)
       for (gint64 s = nb->cell_start[buckets[q]]; s < nb->cell_start[buckets[q] + 1]; s++) {
         gint64 j = nb->cell_ball[s];
-        if (j <= i) continue;
+        if (j <= i || (j >= ghosts && b->id[j] < b->id[i])) continue;
         double dx = b->x[j][0] - b->x[i][0];
         double dy = b->x[j][1] - b->x[i][1];
         double dz = b->x[j][2] - b->x[i][2];
@@ -240,7 +247,7 @@ wall_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
   GArray *scratch = g_array_new(FALSE, FALSE, sizeof(int32_t));
   for (gint64 i = lo; i < hi; i++) {
     guint before = partners->len;
-    hdem_walls_candidates(c->w, b->x[i], b->radius[i], c->skin, partners, scratch);
+    if (i < c->nb->ghosts_from) hdem_walls_candidates(c->w, b->x[i], b->radius[i], c->skin, partners, scratch);
     gint64 len = partners->len - before;
     g_array_append_val(lens, len);
   }

@@ -47,6 +47,8 @@ typedef struct {
   gint64 builds;      /* rebuilds so far */
   gint64 wall_builds; /* rebuilds of the ball-wall list alone (a wall moved) */
   int threads;        /* threads the build may use */
+  gint64 ghosts_from; /* balls from here on are ghosts (domain.h): no rows of their own, and
+                         a partner of an own ball only when its id is the higher */
   /* cell grid scratch */
   gint64 *cell_start, *cell_ball;
   gint64 n_cells_alloc;
@@ -83,6 +85,9 @@ void hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, con
 /* Rebuilds the ball-wall list alone (balls neither removed nor reordered
  * since the last full rebuild), carrying the history of touching entries. */
 void hdem_neighbor_build_walls(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w);
+
+/* Entry (row, partner) of a list, -1 if absent. */
+gint64 hdem_pairlist_find(const HdemPairList *l, gint64 row, int32_t partner);
 
 /* Brute-force reference of the ball-ball half list (tests): returns the
  * number of pairs and fills `out` (2 per pair, sorted) if not NULL. */

@@ -4,6 +4,7 @@
 #include "sim.h"
 
 #include "crash.h"
+#include "ranks.h"
 
 #include <math.h>
 #include <string.h>
@@ -116,22 +117,23 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
       *out = (double)sim->pair_contacts;
       break;
     case Q_COORDINATION:
-      *out = sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0;
+      *out = sim->host->coordination(sim);
       break;
     case Q_MAX_OVERLAP:
       *out = sim->max_overlap_ratio;
       break;
     case Q_BALLS:
-      *out = (double)sim->balls.n;
+      *out = (double)hdem_sim_ball_total(sim);
       break;
     case Q_BONDS:
-      *out = (double)sim->bonds.n;
+      *out = (double)sim->host->bond_count(sim);
       break;
     case Q_BROKEN:
-      *out = (double)sim->bonds.breaks->len;
+      *out = (double)sim->host->bonds_broken(sim);
       break;
     case Q_FRAGMENTS:
-      *out = (double)sim->host->fragment_count(sim);
+      /* fragments over ranks would need the bonds' global connectivity: not yet */
+      *out = sim->domain ? NAN : (double)sim->host->fragment_count(sim);
       break;
     case Q_CLUMPS:
       *out = (double)sim->host->clump_count(sim);
@@ -142,17 +144,12 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
 
 typedef enum { B_POSITION, B_VELOCITY, B_SPIN, B_FORCE } BallTag;
 
-static int
-ball_fn(void *data, HdemSim *sim, gint64 id, double *out)
+static void
+ball_value(HdemSim *sim, int tag, gint64 i, double *out)
 {
-  gint64 i = sim->host->ball_index(sim, id);
-  if (i < 0) {
-    out[0] = out[1] = out[2] = NAN; /* the ball has left: NaN marks the gap */
-    return HDEM_OK;
-  }
   const HdemBalls *B = &sim->balls;
   const double *src = NULL;
-  switch ((BallTag)GPOINTER_TO_INT(data)) {
+  switch ((BallTag)tag) {
     case B_POSITION:
       src = B->x[i];
       break;
@@ -167,6 +164,27 @@ ball_fn(void *data, HdemSim *sim, gint64 id, double *out)
       break;
   }
   memcpy(out, src, 3 * sizeof(double));
+}
+
+static int
+ball_fn(void *data, HdemSim *sim, gint64 id, double *out)
+{
+  gint64 i = sim->host->ball_index(sim, id);
+  if (sim->domain) { /* from the rank that owns it */
+    double v[4] = {0, 0, 0, 0};
+    if (i >= 0) {
+      ball_value(sim, GPOINTER_TO_INT(data), i, v);
+      v[3] = 1.0;
+    }
+    hdem_mpi_reduce(v, 4, HDEM_MPI_SUM);
+    for (int k = 0; k < 3; k++) out[k] = v[3] > 0 ? v[k] : NAN;
+    return HDEM_OK;
+  }
+  if (i < 0) {
+    out[0] = out[1] = out[2] = NAN; /* the ball has left: NaN marks the gap */
+    return HDEM_OK;
+  }
+  ball_value(sim, GPOINTER_TO_INT(data), i, out);
   return HDEM_OK;
 }
 

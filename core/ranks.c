@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #ifdef HEMPDEM_HAVE_MPI
 #include <mpi.h>
@@ -109,4 +110,48 @@ hdem_mpi_all(gboolean ok)
   }
 #endif
   return ok;
+}
+
+void
+hdem_mpi_reduce(double *v, int n, HdemMpiOp op)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  if (started && size > 1 && n > 0)
+    MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE,
+                  op == HDEM_MPI_SUM   ? MPI_SUM
+                  : op == HDEM_MPI_MAX ? MPI_MAX
+                                       : MPI_MIN,
+                  MPI_COMM_WORLD);
+#else
+  (void)v, (void)n, (void)op;
+#endif
+}
+
+void
+hdem_mpi_exchange(GByteArray **send, GByteArray **recv)
+{
+#ifdef HEMPDEM_HAVE_MPI
+  if (started && size > 1) {
+    int *sc = g_new(int, size), *rc = g_new(int, size), *sd = g_new(int, size),
+        *rd = g_new(int, size);
+    for (int r = 0; r < size; r++) sc[r] = (int)send[r]->len;
+    MPI_Alltoall(sc, 1, MPI_INT, rc, 1, MPI_INT, MPI_COMM_WORLD);
+    gsize st = 0, rt = 0;
+    for (int r = 0; r < size; r++) {
+      sd[r] = (int)st, rd[r] = (int)rt;
+      st += (gsize)sc[r], rt += (gsize)rc[r];
+    }
+    guint8 *sb = g_malloc(MAX(st, 1)), *rb = g_malloc(MAX(rt, 1));
+    for (int r = 0; r < size; r++) memcpy(sb + sd[r], send[r]->data, send[r]->len);
+    MPI_Alltoallv(sb, sc, sd, MPI_BYTE, rb, rc, rd, MPI_BYTE, MPI_COMM_WORLD);
+    for (int r = 0; r < size; r++) {
+      g_byte_array_set_size(recv[r], 0);
+      g_byte_array_append(recv[r], rb + rd[r], (guint)rc[r]);
+    }
+    g_free(sb), g_free(rb), g_free(sc), g_free(rc), g_free(sd), g_free(rd);
+    return;
+  }
+#endif
+  g_byte_array_set_size(recv[0], 0);
+  g_byte_array_append(recv[0], send[0]->data, send[0]->len);
 }

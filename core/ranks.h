@@ -24,3 +24,11 @@ int hdem_mpi_local_size(void); /* ranks on this node */
 void hdem_mpi_barrier(void);
 /* TRUE on every rank when `ok` is TRUE on every rank. */
 gboolean hdem_mpi_all(gboolean ok);
+
+/* Collective operations over all ranks (identity on one rank). */
+typedef enum { HDEM_MPI_SUM, HDEM_MPI_MAX, HDEM_MPI_MIN } HdemMpiOp;
+/* Replaces v[0..n) on every rank by its sum, maximum or minimum over the ranks. */
+void hdem_mpi_reduce(double *v, int n, HdemMpiOp op);
+/* All-to-all: send[r] goes to rank r; recv[r] receives what rank r sent
+ * here (both arrays have one entry per rank). */
+void hdem_mpi_exchange(GByteArray **send, GByteArray **recv);

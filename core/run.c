@@ -13,6 +13,7 @@
 #include "calibrate.h"
 #include "checkpoint.h"
 #include "crash.h"
+#include "domain.h"
 #include "experiment.h"
 #include "host.h"
 #include "json.h"
@@ -213,17 +214,31 @@ write_summary(HdemSim *sim, const char *dir, const char *status, const char *err
   return ok;
 }
 
-/* Snapshot `index` of the current state: results.h5 (flushed for the
- * .xdmf that refers to it), results.xdmf and the VTK files when enabled. */
 static gboolean
-snapshot_write(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf, int index,
-               GError **error)
+snapshot_write_here(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf, int index,
+                    GError **error)
 {
   if (!hdem_snapshot_write(sim, res, index, error)) return FALSE;
   if (xdmf && !(hdem_results_flush(res, error) &&
                 hdem_xdmf_add(xdmf, index, sim->time, (gsize)sim->balls.n, error)))
     return FALSE;
   return vtk == NULL || hdem_vtk_write(vtk, sim, index, error);
+}
+
+/* Snapshot `index` of the current state: results.h5 (flushed for the
+ * .xdmf that refers to it), results.xdmf and the VTK files when enabled.
+ * Over MPI ranks every rank calls it, rank 0 (res != NULL) writes. */
+static gboolean
+snapshot_write(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf, int index,
+               GError **error)
+{
+  if (sim->domain) {
+    hdem_domain_gather_begin(sim);
+    gboolean ok = !res || snapshot_write_here(sim, res, vtk, xdmf, index, error);
+    hdem_domain_gather_end(sim);
+    return hdem_mpi_all(ok);
+  }
+  return snapshot_write_here(sim, res, vtk, xdmf, index, error);
 }
 
 /* ---------------- stops and checkpoints ---------------- */
@@ -332,7 +347,9 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   run_state_init(&own);
   HdemRunState *rs = resumed ? resumed : &own;
   char *h5 = g_build_filename(dir, "results.h5", NULL);
-  if (ok && resumed) {
+  gboolean writer = !sim->domain || hdem_mpi_rank() == 0; /* over MPI ranks, rank 0 writes */
+  if (!writer) {
+  } else if (ok && resumed) {
     ok = (res = hdem_results_open_resume(h5, rs->snapshots, &e)) != NULL;
     for (guint k = 0; ok && k < sim->histories->len; k++) {
       HdemHistory *h = g_ptr_array_index(sim->histories, k);
@@ -350,11 +367,11 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   }
   g_free(h5);
   HdemVtk *vtk = NULL;
-  HdemXdmf *xdmf = sim->output.xdmf ? hdem_xdmf_new(dir, "results.h5") : NULL;
+  HdemXdmf *xdmf = sim->output.xdmf && writer ? hdem_xdmf_new(dir, "results.h5") : NULL;
   for (guint k = 0; ok && xdmf && resumed && k < rs->snap_time->len; k++)
     ok = hdem_xdmf_add(xdmf, (int)k, g_array_index(rs->snap_time, double, k),
                        (gsize)g_array_index(rs->snap_balls, gint64, k), &e);
-  if (ok && sim->output.vtk) ok = (vtk = hdem_vtk_new(dir, &e)) != NULL;
+  if (ok && sim->output.vtk && writer) ok = (vtk = hdem_vtk_new(dir, &e)) != NULL;
   for (guint k = 0; vtk && resumed && k < rs->snap_time->len; k++)
     hdem_vtk_add_existing(vtk, (int)k, g_array_index(rs->snap_time, double, k));
   Schedule hist = {sim->output.history_every, rs->hist_next};
@@ -373,7 +390,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
     ok = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &e);                            \
     rs->snapshot_at = sim->step;                                                                   \
     double t_ = sim->time;                                                                         \
-    gint64 n_ = sim->balls.n;                                                                      \
+    gint64 n_ = hdem_sim_ball_total(sim);                                                          \
     g_array_append_val(rs->snap_time, t_);                                                         \
     g_array_append_val(rs->snap_balls, n_);                                                        \
   } while (0)
@@ -414,7 +431,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   }
 #undef SNAPSHOT
   sim->loop_time = (g_get_monotonic_time() - loop_start) / 1e6;
-  if (stopped && last.step != sim->step) /* the state at the stop, to resume from */
+  if (stopped && last.step != sim->step && !sim->domain) /* the state at the stop, to resume from */
     ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
   if (stopped && !sim->stop_reason) /* after the checkpoint: the resumed run has none */
     sim->stop_reason =
@@ -454,10 +471,11 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
                   100 * sim->max_overlap_warn);
   /* whatever happened, keep what was measured */
   GError *fe = NULL;
+  if (sim->domain) hdem_domain_gather_begin(sim); /* rank 0 writes every rank's balls */
   if (res) {
     gboolean flushed = hdem_histories_flush(sim, res, &fe);
     if (flushed && run_ok && !stopped && rs->snapshot_at != sim->step) {
-      flushed = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &fe);
+      flushed = snapshot_write_here(sim, res, vtk, xdmf, (int)rs->snapshots++, &fe); /* gathered */
       rs->snapshot_at = sim->step;
     }
     flushed = flushed && hdem_breakage_write(sim, res, &fe);
@@ -475,12 +493,13 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   const char *status = e ? "failed" : stopped ? "stopped" : "completed";
   if (stopped) run_stopped = TRUE;
   double wall = (g_get_monotonic_time() - start) / 1e6;
-  if (g_file_test(dir, G_FILE_TEST_IS_DIR) &&
+  if (writer && g_file_test(dir, G_FILE_TEST_IS_DIR) &&
       !write_summary(sim, dir, status, e ? e->message : NULL, wall, &fe)) {
     g_printerr("hempdem: %s\n", fe->message);
     g_clear_error(&fe);
     if (!e) status = "failed";
   }
+  if (sim->domain) hdem_domain_gather_end(sim);
   if (e) {
     *error_out = g_strdup(e->message);
     g_error_free(e);
@@ -511,13 +530,13 @@ run_member(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMe
       hdem_experiment_setup(hdem_node_copy(mem->config), opt->config_path, reg, TRUE, &e);
   *sim_out = sim;
   if (!sim) {
-    g_printerr("%s\n", e->message);
+    if (!opt->quiet || hdem_mpi_rank() == 0) g_printerr("%s\n", e->message);
     *error = g_strdup(e->message);
     g_error_free(e);
     return "failed";
   }
   const char *status = run_sim(sim, dir, show_progress, NULL, error);
-  if (*error)
+  if (*error && (!opt->quiet || hdem_mpi_rank() == 0))
     g_printerr("hempdem: %s: run failed: %s\n", dir, *error);
   else if (!opt->quiet)
     g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
@@ -625,6 +644,31 @@ run_members_mpi(const HdemRunOptions *opt, const HdemRegistry *reg, const GPtrAr
       g_free(path);
     }
   return ok;
+}
+
+/* One experiment over all MPI ranks by domain decomposition (domain.h):
+ * every rank runs it on its share of the balls, rank 0 writes the results. */
+static gboolean
+run_decomposed(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMember *mem,
+               const char *dir)
+{
+  int rank = hdem_mpi_rank();
+  if (!opt->quiet && rank == 0)
+    g_printerr("hempdem: one experiment over %d MPI ranks (domain decomposition) -> %s\n",
+               hdem_mpi_size(), dir);
+  HdemRunOptions quiet = *opt;
+  quiet.quiet = opt->quiet || rank != 0;
+  hdem_experiment_decompose(TRUE);
+  char *error = NULL;
+  HdemSim *sim = NULL;
+  const char *status =
+      run_member(&quiet, reg, mem, dir, rank == 0 && !opt->quiet && isatty(STDERR_FILENO), &error,
+                 &sim);
+  hdem_experiment_decompose(FALSE);
+  gboolean ok = strcmp(status, "completed") == 0;
+  g_free(error);
+  hdem_sim_free(sim);
+  return hdem_mpi_all(ok);
 }
 
 /* Runs members[0..n) into dirs[0..n), `jobs` at a time as separate
@@ -979,7 +1023,10 @@ hdem_cmd_run(const HdemRunOptions *opt)
     int jobs = opt->jobs > 0 ? opt->jobs : MIN((int)p.members->len, hdem_default_threads());
     char **dirs = member_dirs(base, 0, p.members->len);
     HdemSweep *sweep = hdem_sweep_new();
-    ok = run_members(opt, p.reg, p.members, dirs, jobs, FALSE, sweep);
+    if (p.members->len == 1 && hdem_mpi_size() > 1)
+      ok = run_decomposed(opt, p.reg, g_ptr_array_index(p.members, 0), dirs[0]);
+    else
+      ok = run_members(opt, p.reg, p.members, dirs, jobs, FALSE, sweep);
     if (p.members->len > 1) ok = finish_sweep(opt, p.reg, sweep, base, name, machine, ok);
     hdem_sweep_free(sweep);
     g_strfreev(dirs);

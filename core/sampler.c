@@ -195,6 +195,7 @@ hdem_histories_sample(HdemSim *sim, GError **error)
 gboolean
 hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error)
 {
+  if (!res) return TRUE; /* a rank that does not write (domain.h) */
   for (guint k = 0; k < sim->histories->len; k++) {
     HdemHistory *h = g_ptr_array_index(sim->histories, k);
     if (h->h5 < 0 && (h->h5 = hdem_results_history_add(res, h->name, h->unit, error)) < 0)

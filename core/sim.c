@@ -3,7 +3,9 @@
 #include "sim.h"
 
 #include "crash.h"
+#include "domain.h"
 #include "geometry.h"
+#include "ranks.h"
 #include "threads.h"
 
 #include <math.h>
@@ -71,6 +73,7 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->max_overlap_warn = 0.1;
   sim->threads = hdem_default_threads();
   sim->sort_every = 20;
+  sim->ghosts_from = G_MAXINT64;
   hdem_materials_init(&sim->materials);
   hdem_balls_init(&sim->balls);
   hdem_walls_init(&sim->walls);
@@ -123,6 +126,7 @@ hdem_sim_free(HdemSim *sim)
   g_array_free(sim->chunks_bonds, TRUE);
   hdem_outflow_clear(sim);
   hdem_neighbor_clear(&sim->nb);
+  hdem_domain_free(sim->domain);
   hdem_bonds_clear(&sim->bonds);
   hdem_clumps_clear(&sim->clumps);
   hdem_walls_clear(&sim->walls);
@@ -443,7 +447,9 @@ kick(HdemSim *sim, double h)
     hdem_clumps_update_spin(C, c);
     clump_members_follow(sim, c, FALSE);
   }
-  if (isnan(work + poison)) return FALSE;
+  work += poison;
+  if (sim->domain) hdem_mpi_reduce(&work, 1, HDEM_MPI_SUM); /* NaN on one rank stops all */
+  if (isnan(work)) return FALSE;
   sim->e_damping -= work;
   return TRUE;
 }
@@ -590,8 +596,11 @@ hdem_sim_step(HdemSim *sim, GError **error)
   if (!hdem_outflow_step(sim, error)) return FALSE;
   if (sim->balls.n_doomed > 0) {
     gint64 old_n = sim->balls.n;
-    gint64 *map = g_new(gint64, old_n);
+    /* the ghosts after the own balls (domain.h) keep their places */
+    gint64 len = sim->domain ? hdem_domain_store_len(sim->domain) : old_n;
+    gint64 *map = g_new(gint64, MAX(len, 1));
     hdem_balls_sweep(&sim->balls, map);
+    for (gint64 k = old_n; k < len; k++) map[k] = k;
     hdem_bonds_remap(&sim->bonds, map, NULL, NULL); /* removal keeps the order */
     if (sim->remap) { /* compose with an earlier removal since the last rebuild */
       for (gint64 k = 0; k < sim->nb.n0; k++)
@@ -666,6 +675,12 @@ hdem_sim_set_radius(HdemSim *sim, gint64 i, double radius)
 }
 
 gint64
+hdem_sim_ball_total(const HdemSim *sim)
+{
+  return sim->domain ? hdem_domain_ball_total(sim->domain) : sim->balls.n;
+}
+
+gint64
 hdem_sim_ball_index(const HdemSim *sim, gint64 id)
 {
   return hdem_balls_index(&sim->balls, id);
@@ -714,6 +729,7 @@ hdem_sim_kinetic_energy(const HdemSim *sim)
     e += C->mass[c] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + w[0] * L[0] + w[1] * L[1] +
          w[2] * L[2];
   }
+  if (sim->domain) hdem_mpi_reduce(&e, 1, HDEM_MPI_SUM);
   return 0.5 * e;
 }
 
@@ -745,5 +761,6 @@ hdem_sim_potential_energy(const HdemSim *sim)
   for (gint64 c = 0; c < C->n; c++)
     if (!C->released[c])
       e -= C->mass[c] * (g[0] * C->x[c][0] + g[1] * C->x[c][1] + g[2] * C->x[c][2]);
+  if (sim->domain) hdem_mpi_reduce(&e, 1, HDEM_MPI_SUM);
   return e;
 }

@@ -237,6 +237,10 @@ struct HdemSim {
 
   HdemEscape escape; /* balls that left the domain (escape.c) */
 
+  /* one experiment over several MPI ranks (domain.h), NULL on one */
+  struct HdemDomain *domain;
+  gint64 ghosts_from; /* balls from this index on are ghosts (G_MAXINT64: none) */
+
   /* control */
   gboolean stop_requested;
   char *stop_reason;
@@ -285,6 +289,10 @@ gint64 hdem_sim_ball_index(const HdemSim *sim, gint64 id);
  * NULL, with *n = 0, when there is one range or they no longer cover the
  * balls. */
 const gint64 *hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n);
+/* The history fields negated when the pair (i, j) is reversed (forces.c). */
+const gboolean *hdem_sim_pair_flip(void *sim, gint64 i, gint64 j);
+/* Balls over all ranks (sim->balls.n on one). */
+gint64 hdem_sim_ball_total(const HdemSim *sim);
 /* Cuts the rows of the pair list into chunks_pairs (forces.c). */
 void hdem_sim_chunk_pairs(HdemSim *sim);
 /* Random non-overlapping placement of balls, and of template copies (generate.c). */

@@ -1,6 +1,8 @@
 /* summary.c — summary.json of one run. */
 #include "summary.h"
 
+#include "ranks.h"
+
 #include <math.h>
 
 void
@@ -68,6 +70,10 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_end_object(j);
   hdem_json_key(j, "threads");
   hdem_json_int(j, sim->threads);
+  if (sim->domain) { /* written while rank 0 holds every rank's balls (domain.h) */
+    hdem_json_key(j, "ranks");
+    hdem_json_int(j, hdem_mpi_size());
+  }
   hdem_json_key(j, "seed");
   hdem_json_int(j, (gint64)sim->seed);
   hdem_json_key(j, "balls");

@@ -617,6 +617,7 @@ static const HdemMachineClass scene_class = {
     .destroy = scene_destroy,
     .save = scene_save,
     .restore = scene_restore,
+    .flags = HDEM_MACHINE_DECOMPOSABLE,
 };
 
 static int

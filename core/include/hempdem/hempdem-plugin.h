@@ -280,7 +280,13 @@ typedef struct HdemMachineClass {
 
 /* HdemMachineClass.flags (ABI 1.2) */
 enum {
-  HDEM_MACHINE_STATELESS = 1u << 0 /* nothing to save: a checkpoint needs no hooks */
+  HDEM_MACHINE_STATELESS = 1u << 0,   /* nothing to save: a checkpoint needs no hooks */
+  /* its hooks work on one rank's share of the balls (a domain decomposition,
+   * `mpirun -n N hempdem run`): after create they use only host functions that
+   * answer for all ranks (energies, counts, wall loads, the time), never
+   * ball_view or ball_index (a bit of the ABI 1.2 field; a host without
+   * decomposition ignores it) */
+  HDEM_MACHINE_DECOMPOSABLE = 1u << 1
 };
 
 /* Element types of host->checkpoint_put / checkpoint_get (ABI 1.2). */

@@ -1,0 +1,707 @@
+/* domain.c — domain decomposition over MPI ranks (domain.h). */
+#include "domain.h"
+
+#include "order.h"
+#include "ranks.h"
+#include "sim.h"
+
+#include <math.h>
+#include <string.h>
+
+#define BINS 4096 /* histogram bins of the load-balancing cut */
+
+struct HdemDomain {
+  int rank, size;
+  int axis;          /* the slabs are cut along x (0), y (1) or z (2) */
+  double *cut;       /* size + 1: rank r owns [cut[r], cut[r+1]) along the axis (m) */
+  double width;      /* ghost layer beyond a slab: the largest interaction range (m) */
+  gint64 n_owned;    /* balls this rank owns (sim->balls.n outside the force phase) */
+  gint64 n_ghost;    /* ghosts after them, from rank 0 first */
+  gint64 n_total;    /* balls over all ranks */
+  GArray **send;     /* per rank: gint64 index of each own ball it holds as a ghost */
+  gint64 *recv;      /* size + 1: ghosts of rank r are n_owned + [recv[r], recv[r+1]) */
+  GHashTable *ghost; /* ball id -> ghost index (both as gint64 in a pointer) */
+  int64_t *built_id; /* ids of the store (own balls, ghosts) when the lists were built */
+  gint64 n_built;
+  gint64 owned_built;  /* own balls when the lists were built */
+  gboolean replicated; /* every rank still holds every ball (before the first cut) */
+  /* what rank 0 set aside while the gathered balls are in the store */
+  HdemBalls saved_balls;
+  HdemBonds saved_bonds;
+  gboolean gathered;
+};
+
+/* What travels with a ball: all its state but the forces (the next force
+ * evaluation computes them). Ghosts are sent the same record. */
+typedef struct {
+  int64_t id, cluster;
+  double x[3], v[3], w[3]; /* m, m/s, rad/s */
+  double radius, mass, inertia; /* m, kg, kg m^2 */
+  int32_t material, pclass;
+  uint32_t flags;
+  int32_t pad;
+} BallRecord;
+
+/* The head of a contact history (n_hist doubles follow): a pair by its
+ * balls' ids in the order of the entry, a wall contact by ball and primitive. */
+typedef struct {
+  int64_t a, b; /* ball ids, or ball id and primitive index */
+} PairHead;
+
+typedef struct {
+  int64_t a, b;   /* ball ids: the bond's i and j */
+  int64_t type;   /* bond model index */
+  int64_t status; /* break status (0: intact) */
+} BondHead;
+
+static GByteArray **
+buffers_new(int n)
+{
+  GByteArray **b = g_new(GByteArray *, n);
+  for (int r = 0; r < n; r++) b[r] = g_byte_array_new();
+  return b;
+}
+
+static void
+buffers_free(GByteArray **b, int n)
+{
+  for (int r = 0; r < n; r++) g_byte_array_unref(b[r]);
+  g_free(b);
+}
+
+static gint64
+ghost_lookup(const HdemDomain *d, gint64 id)
+{
+  gpointer v;
+  return g_hash_table_lookup_extended(d->ghost, GSIZE_TO_POINTER((gsize)id), NULL, &v)
+             ? (gint64)GPOINTER_TO_SIZE(v)
+             : -1;
+}
+
+/* Index of a ball in the store (own or ghost), -1 if this rank has no copy. */
+static gint64
+local_index(const HdemSim *sim, gint64 id)
+{
+  gint64 i = hdem_balls_index(&sim->balls, id);
+  return i >= 0 ? i : ghost_lookup(sim->domain, id);
+}
+
+static int
+owner_of(const HdemDomain *d, double x)
+{
+  int lo = 0, hi = d->size - 1; /* the last r with cut[r] <= x */
+  while (lo < hi) {
+    int mid = (lo + hi + 1) / 2;
+    if (d->cut[mid] <= x)
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return lo;
+}
+
+gboolean
+hdem_domain_start(HdemSim *sim, GError **error)
+{
+  const HdemMachineClass *mc = sim->machine_cls;
+  if (!(HDEM_STRUCT_HAS(mc, HdemMachineClass, flags) && (mc->flags & HDEM_MACHINE_DECOMPOSABLE))) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "%s: machine %s does not declare that it can run over %d MPI ranks (it reads the "
+                "balls themselves; HDEM_MACHINE_DECOMPOSABLE): run it without mpirun, which uses "
+                "the node's cores as threads",
+                sim->config_path, mc->name, hdem_mpi_size());
+    return FALSE;
+  }
+  const char *why = sim->clumps.n > 0         ? "clumps"
+                    : sim->growths->len > 0   ? "porosity fills that grow (expand_time)"
+                    : sim->outlets->len > 0   ? "outlets"
+                    : !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
+                        ? "checkpoints"
+                        : NULL;
+  if (why) {
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "%s: one experiment over %d MPI ranks (domain decomposition) does not support "
+                "%s yet: run it without mpirun (it uses the node's cores as threads)",
+                sim->config_path, hdem_mpi_size(), why);
+    return FALSE;
+  }
+  HdemDomain *d = g_new0(HdemDomain, 1);
+  d->rank = hdem_mpi_rank();
+  d->size = hdem_mpi_size();
+  d->cut = g_new(double, d->size + 1);
+  d->send = g_new(GArray *, d->size);
+  for (int r = 0; r < d->size; r++) d->send[r] = g_array_new(FALSE, FALSE, sizeof(gint64));
+  d->recv = g_new0(gint64, d->size + 1);
+  d->ghost = g_hash_table_new(g_direct_hash, g_direct_equal);
+  d->replicated = TRUE;
+  d->axis = -1;
+  d->n_owned = sim->balls.n;
+  sim->domain = d;
+  return TRUE;
+}
+
+void
+hdem_domain_free(HdemDomain *d)
+{
+  if (!d) return;
+  for (int r = 0; r < d->size; r++) g_array_free(d->send[r], TRUE);
+  g_free(d->send);
+  g_free(d->recv);
+  g_free(d->cut);
+  g_hash_table_destroy(d->ghost);
+  g_free(d->built_id);
+  g_free(d);
+}
+
+double
+hdem_domain_sum(const HdemSim *sim, double v)
+{
+  if (sim->domain) hdem_mpi_reduce(&v, 1, HDEM_MPI_SUM);
+  return v;
+}
+
+gint64
+hdem_domain_ball_total(const HdemDomain *d)
+{
+  return d->n_total;
+}
+
+gint64
+hdem_domain_store_len(const HdemDomain *d)
+{
+  return d->n_owned + d->n_ghost;
+}
+
+/* ---------------- the cut ---------------- */
+
+/* Cuts the slabs where the cumulative ball count along the axis reaches
+ * r N / size (a histogram over the ranks' balls; rebalanced at every full
+ * rebuild). Before the first cut every rank holds all balls, so only rank
+ * 0's count. The axis is the assembly's longest, chosen once. */
+static void
+cut_slabs(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  const HdemBalls *B = &sim->balls;
+  gboolean counts = !d->replicated || d->rank == 0;
+  double box[6] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (gint64 i = 0; i < B->n; i++)
+    for (int k = 0; k < 3; k++) {
+      box[k] = MAX(box[k], -B->x[i][k]); /* -min */
+      box[3 + k] = MAX(box[3 + k], B->x[i][k]);
+    }
+  hdem_mpi_reduce(box, 6, HDEM_MPI_MAX);
+  if (d->axis < 0) {
+    d->axis = 0;
+    for (int k = 1; k < 3; k++)
+      if (box[3 + k] + box[k] > box[3 + d->axis] + box[d->axis]) d->axis = k;
+  }
+  int a = d->axis;
+  double lo = -box[a], hi = box[3 + a], span = hi - lo;
+  double *hist = g_new0(double, BINS);
+  for (gint64 i = 0; counts && i < B->n && span > 0; i++)
+    hist[MIN((gint64)((B->x[i][a] - lo) / span * BINS), BINS - 1)] += 1.0;
+  hdem_mpi_reduce(hist, BINS, HDEM_MPI_SUM);
+  double total = 0.0;
+  for (int k = 0; k < BINS; k++) total += hist[k];
+  d->cut[0] = -HUGE_VAL;
+  d->cut[d->size] = HUGE_VAL;
+  double sum = 0.0;
+  int bin = 0;
+  for (int r = 1; r < d->size; r++) {
+    double want = total * r / d->size;
+    while (bin < BINS && sum + hist[bin] < want) sum += hist[bin++];
+    double frac = bin < BINS && hist[bin] > 0 ? (want - sum) / hist[bin] : 0.0;
+    d->cut[r] = span > 0 ? lo + span * (bin + frac) / BINS : lo;
+  }
+  g_free(hist);
+  double rmax = 0.0;
+  for (gint64 i = 0; i < B->n; i++) rmax = MAX(rmax, B->radius[i]);
+  hdem_mpi_reduce(&rmax, 1, HDEM_MPI_MAX);
+  d->width = 2.0 * rmax + sim->nb.skin;
+}
+
+/* ---------------- records ---------------- */
+
+static void
+pack_ball(GByteArray *out, const HdemBalls *B, gint64 i)
+{
+  BallRecord r = {B->id[i], B->cluster[i], {0}, {0}, {0}, B->radius[i], B->mass[i],
+                  B->inertia[i], B->material[i], B->pclass[i], B->flags[i], 0};
+  memcpy(r.x, B->x[i], sizeof r.x);
+  memcpy(r.v, B->v[i], sizeof r.v);
+  memcpy(r.w, B->w[i], sizeof r.w);
+  g_byte_array_append(out, (const guint8 *)&r, sizeof r);
+}
+
+static void
+unpack_ball(HdemBalls *B, gint64 i, const BallRecord *r)
+{
+  B->id[i] = r->id;
+  B->cluster[i] = r->cluster;
+  memcpy(B->x[i], r->x, sizeof r->x);
+  memcpy(B->v[i], r->v, sizeof r->v);
+  memcpy(B->w[i], r->w, sizeof r->w);
+  for (int k = 0; k < 3; k++) B->f[i][k] = B->t[i][k] = B->rel[i][k] = 0.0;
+  B->radius[i] = r->radius;
+  B->mass[i] = r->mass;
+  B->inertia[i] = r->inertia;
+  B->inv_mass[i] = 1.0 / r->mass;
+  B->inv_inertia[i] = 1.0 / r->inertia;
+  B->material[i] = r->material;
+  B->pclass[i] = r->pclass;
+  B->flags[i] = r->flags;
+  B->clump[i] = -1;
+  B->doomed[i] = FALSE;
+}
+
+static void
+pack_history(GByteArray *out, int64_t a, int64_t b, const double *h, guint n)
+{
+  PairHead head = {a, b};
+  g_byte_array_append(out, (const guint8 *)&head, sizeof head);
+  g_byte_array_append(out, (const guint8 *)h, (guint)(n * sizeof(double)));
+}
+
+/* ---------------- a full rebuild ---------------- */
+
+/* The pair and wall histories and the bonds that leave with the balls
+ * moving to another rank; the bonds that stay, as records for rebuilding
+ * the list after the store changed. */
+typedef struct {
+  GByteArray **balls, **pairs, **walls, **bonds; /* per destination rank */
+  GByteArray *kept_bonds;
+} Outgoing;
+
+/* Rank of each own ball after the cut (-1 for the ones that stay). */
+static int *
+destinations(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  const HdemBalls *B = &sim->balls;
+  int *dest = g_new(int, MAX(B->n, 1));
+  for (gint64 i = 0; i < B->n; i++) {
+    int r = owner_of(d, B->x[i][d->axis]);
+    dest[i] = r == d->rank ? -1 : r;
+  }
+  return dest;
+}
+
+/* The rank a ball leaves for (by id), -1 if it stays or is not ours. */
+static int
+leaving(const HdemSim *sim, const int *dest, gint64 id)
+{
+  gint64 i = hdem_balls_index(&sim->balls, id);
+  return i >= 0 ? dest[i] : -1;
+}
+
+static void
+pack_outgoing(HdemSim *sim, const int *dest, Outgoing *o)
+{
+  HdemDomain *d = sim->domain;
+  HdemBalls *B = &sim->balls;
+  for (gint64 i = 0; i < B->n; i++)
+    if (dest[i] >= 0) {
+      if (!d->replicated) pack_ball(o->balls[dest[i]], B, i);
+      hdem_balls_doom(B, i);
+    }
+  if (!d->replicated) {
+    /* a touching pair goes with its ball of lower id, which evaluates it */
+    const HdemPairList *P = &sim->nb.pairs;
+    for (gint64 k = 0; k < P->n && d->built_id; k++) {
+      if (!P->touching[k]) continue;
+      int64_t a = d->built_id[P->i[k]], b = d->built_id[P->j[k]];
+      int r = leaving(sim, dest, MIN(a, b));
+      if (r >= 0) pack_history(o->pairs[r], a, b, P->hist + (gsize)k * P->n_hist, P->n_hist);
+    }
+    const HdemPairList *W = &sim->nb.walls;
+    for (gint64 k = 0; k < W->n && d->built_id; k++) {
+      if (!W->touching[k]) continue;
+      int64_t a = d->built_id[W->i[k]];
+      int r = leaving(sim, dest, a);
+      if (r >= 0) pack_history(o->walls[r], a, W->j[k], W->hist + (gsize)k * W->n_hist, W->n_hist);
+    }
+  }
+  /* every bond becomes a record: it leaves with its ball of lower id or stays */
+  HdemBonds *Bd = &sim->bonds;
+  for (gint64 k = 0; k < Bd->n; k++) {
+    BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], Bd->status[k]};
+    gint64 lo = MIN(h.a, h.b);
+    gint64 li = hdem_balls_index(B, lo);
+    GByteArray *out;
+    if (li < 0) /* before the first cut: a bond of balls another rank owns */
+      continue;
+    if (dest[li] >= 0 && d->replicated) continue; /* its owner holds it too */
+    out = dest[li] >= 0 ? o->bonds[dest[li]] : o->kept_bonds;
+    g_byte_array_append(out, (const guint8 *)&h, sizeof h);
+    g_byte_array_append(out, (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
+                        (guint)(Bd->n_hist * sizeof(double)));
+  }
+  Bd->n = 0;
+  Bd->dirty = TRUE;
+}
+
+/* Own balls within reach of another rank's slab go to it as ghosts. */
+static void
+send_ghosts(HdemSim *sim, GByteArray **out)
+{
+  HdemDomain *d = sim->domain;
+  const HdemBalls *B = &sim->balls;
+  for (int r = 0; r < d->size; r++) {
+    g_array_set_size(d->send[r], 0);
+    if (r == d->rank) continue;
+    double lo = d->cut[r] - d->width, hi = d->cut[r + 1] + d->width;
+    for (gint64 i = 0; i < B->n; i++) {
+      double x = B->x[i][d->axis];
+      if (x >= lo && x < hi) {
+        g_array_append_val(d->send[r], i);
+        pack_ball(out[r], B, i);
+      }
+    }
+  }
+}
+
+/* Re-creates the bonds from records, with the indices of this store. */
+static gboolean
+add_bonds(HdemSim *sim, const GByteArray *in, GError **error)
+{
+  HdemBonds *Bd = &sim->bonds;
+  gsize rec = sizeof(BondHead) + Bd->n_hist * sizeof(double);
+  gint64 installed = Bd->installed;
+  for (gsize off = 0; off + rec <= in->len; off += rec) {
+    BondHead h;
+    memcpy(&h, in->data + off, sizeof h);
+    const double *hist = (const double *)(in->data + off + sizeof h);
+    gint64 i = local_index(sim, h.a), j = local_index(sim, h.b);
+    if (i < 0 || j < 0) {
+      g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                  "domain decomposition: the bond of balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT
+                  " is longer than the ghost layer (%g m) of rank %d",
+                  (gint64)h.a, (gint64)h.b, sim->domain->width, sim->domain->rank);
+      return FALSE;
+    }
+    gint64 k = hdem_bonds_add(Bd, i, j, (gint16)h.type);
+    Bd->status[k] = (int32_t)h.status;
+    const gboolean *flip =
+        i > j ? ((const HdemModel *)g_ptr_array_index(sim->models, h.type))->flip : NULL;
+    for (guint f = 0; f < Bd->n_hist; f++)
+      Bd->hist[(gsize)k * Bd->n_hist + f] = flip && flip[f] ? -hist[f] : hist[f];
+  }
+  Bd->installed = installed;
+  return TRUE;
+}
+
+/* Puts the histories that came with arriving balls into the new lists. */
+static void
+restore_histories(HdemSim *sim, const GByteArray *in, gboolean walls)
+{
+  HdemPairList *L = walls ? &sim->nb.walls : &sim->nb.pairs;
+  gsize rec = sizeof(PairHead) + L->n_hist * sizeof(double);
+  for (gsize off = 0; off + rec <= in->len; off += rec) {
+    PairHead h;
+    memcpy(&h, in->data + off, sizeof h);
+    const double *hist = (const double *)(in->data + off + sizeof h);
+    gint64 i = local_index(sim, h.a), j = walls ? h.b : local_index(sim, h.b);
+    if (i < 0 || j < 0) continue;
+    gboolean swapped = !walls && i > j;
+    if (swapped) {
+      gint64 t = i;
+      i = j, j = t;
+    }
+    gint64 e = hdem_pairlist_find(L, i, (int32_t)j);
+    if (e < 0) continue; /* no longer within the skin: it does not touch */
+    const gboolean *flip = NULL;
+    if (swapped) {
+      gsize n = sim->materials.n;
+      gint16 m = sim->ball_model[(gsize)sim->balls.material[i] * n + sim->balls.material[j]];
+      flip = m >= 0 ? ((const HdemModel *)g_ptr_array_index(sim->models, m))->flip : NULL;
+    }
+    L->touching[e] = 1;
+    for (guint f = 0; f < L->n_hist; f++)
+      L->hist[(gsize)e * L->n_hist + f] = flip && flip[f] ? -hist[f] : hist[f];
+  }
+}
+
+static void
+concat(GByteArray *all, GByteArray **parts, int n)
+{
+  for (int r = 0; r < n; r++) g_byte_array_append(all, parts[r]->data, parts[r]->len);
+}
+
+/* Migration, new ghosts, new lists. */
+static gboolean
+rebuild(HdemSim *sim, GError **error)
+{
+  HdemDomain *d = sim->domain;
+  HdemBalls *B = &sim->balls;
+  int n = d->size;
+  cut_slabs(sim);
+  int *dest = destinations(sim);
+  Outgoing o = {buffers_new(n), buffers_new(n), buffers_new(n), buffers_new(n),
+                g_byte_array_new()};
+  pack_outgoing(sim, dest, &o);
+  g_free(dest);
+  GByteArray **in_balls = buffers_new(n), **in_pairs = buffers_new(n), **in_walls = buffers_new(n),
+             **in_bonds = buffers_new(n);
+  hdem_mpi_exchange(o.balls, in_balls);
+  hdem_mpi_exchange(o.pairs, in_pairs);
+  hdem_mpi_exchange(o.walls, in_walls);
+  hdem_mpi_exchange(o.bonds, in_bonds);
+
+  /* the own balls: those that stay, then the arrivals; old ghosts are gone */
+  g_hash_table_remove_all(d->ghost);
+  hdem_balls_sweep(B, NULL);
+  for (int r = 0; r < n; r++)
+    for (gsize off = 0; off + sizeof(BallRecord) <= in_balls[r]->len; off += sizeof(BallRecord)) {
+      BallRecord rec;
+      memcpy(&rec, in_balls[r]->data + off, sizeof rec);
+      unpack_ball(B, hdem_balls_insert(B, rec.id), &rec);
+    }
+  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) g_free(hdem_sim_sort_balls(sim));
+  d->n_owned = B->n;
+
+  /* ghosts after them, by rank */
+  GByteArray **out_ghosts = buffers_new(n), **in_ghosts = buffers_new(n);
+  send_ghosts(sim, out_ghosts);
+  hdem_mpi_exchange(out_ghosts, in_ghosts);
+  gint64 count = 0;
+  for (int r = 0; r < n; r++) count += (gint64)(in_ghosts[r]->len / sizeof(BallRecord));
+  hdem_balls_reserve(B, d->n_owned + count);
+  gint64 g = d->n_owned;
+  for (int r = 0; r < n; r++) {
+    d->recv[r] = g - d->n_owned;
+    for (gsize off = 0; off + sizeof(BallRecord) <= in_ghosts[r]->len; off += sizeof(BallRecord)) {
+      BallRecord rec;
+      memcpy(&rec, in_ghosts[r]->data + off, sizeof rec);
+      unpack_ball(B, g, &rec);
+      g_hash_table_insert(d->ghost, GSIZE_TO_POINTER((gsize)rec.id), GSIZE_TO_POINTER((gsize)g));
+      g++;
+    }
+  }
+  d->recv[n] = g - d->n_owned;
+  d->n_ghost = count;
+  buffers_free(out_ghosts, n);
+  buffers_free(in_ghosts, n);
+
+  /* bonds, by the ids of their balls */
+  GByteArray *arrived = g_byte_array_new();
+  concat(arrived, in_bonds, n);
+  gboolean ok = add_bonds(sim, o.kept_bonds, error) && add_bonds(sim, arrived, error);
+  g_byte_array_unref(arrived);
+
+  /* the lists over own balls and ghosts, histories by id */
+  B->n = d->n_owned + d->n_ghost;
+  gint64 *map = NULL;
+  if (d->built_id) {
+    map = g_new(gint64, MAX(d->n_built, 1));
+    for (gint64 k = 0; k < d->n_built; k++) map[k] = local_index(sim, d->built_id[k]);
+  }
+  sim->nb.ghosts_from = d->n_owned;
+  if (ok) {
+    if (!map) { /* first build: no old list to carry over */
+      hdem_neighbor_build(&sim->nb, B, &sim->walls, NULL, NULL, NULL);
+    } else {
+      hdem_neighbor_build(&sim->nb, B, &sim->walls, map, hdem_sim_pair_flip, sim);
+    }
+    GByteArray *h = g_byte_array_new();
+    concat(h, in_pairs, n);
+    restore_histories(sim, h, FALSE);
+    g_byte_array_set_size(h, 0);
+    concat(h, in_walls, n);
+    restore_histories(sim, h, TRUE);
+    g_byte_array_unref(h);
+  }
+  g_free(map);
+  g_clear_pointer(&sim->remap, g_free);
+  sim->nb.n0 = d->n_owned; /* the rebuild test looks at the own balls only */
+  d->built_id = g_renew(int64_t, d->built_id, MAX(B->n, 1));
+  memcpy(d->built_id, B->id, sizeof(int64_t) * (gsize)B->n);
+  d->n_built = B->n;
+  d->owned_built = d->n_owned;
+  d->replicated = FALSE;
+  double total = (double)d->n_owned;
+  hdem_mpi_reduce(&total, 1, HDEM_MPI_SUM);
+  d->n_total = (gint64)total;
+
+  buffers_free(o.balls, n), buffers_free(o.pairs, n), buffers_free(o.walls, n);
+  buffers_free(o.bonds, n);
+  g_byte_array_unref(o.kept_bonds);
+  buffers_free(in_balls, n), buffers_free(in_pairs, n), buffers_free(in_walls, n);
+  buffers_free(in_bonds, n);
+  return ok;
+}
+
+/* ---------------- every step ---------------- */
+
+/* The ghosts' positions and velocities from their owners. */
+static void
+forward(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  HdemBalls *B = &sim->balls;
+  int n = d->size;
+  GByteArray **out = buffers_new(n), **in = buffers_new(n);
+  for (int r = 0; r < n; r++)
+    for (guint k = 0; k < d->send[r]->len; k++) {
+      gint64 i = g_array_index(d->send[r], gint64, k);
+      double s[9];
+      memcpy(s, B->x[i], 3 * sizeof(double));
+      memcpy(s + 3, B->v[i], 3 * sizeof(double));
+      memcpy(s + 6, B->w[i], 3 * sizeof(double));
+      g_byte_array_append(out[r], (const guint8 *)s, sizeof s);
+    }
+  hdem_mpi_exchange(out, in);
+  for (int r = 0; r < n; r++) {
+    gint64 g = d->n_owned + d->recv[r];
+    const double *s = (const double *)in[r]->data;
+    for (gint64 k = 0; k < d->recv[r + 1] - d->recv[r]; k++, g++, s += 9) {
+      memcpy(B->x[g], s, 3 * sizeof(double));
+      memcpy(B->v[g], s + 3, 3 * sizeof(double));
+      memcpy(B->w[g], s + 6, 3 * sizeof(double));
+    }
+  }
+  buffers_free(out, n);
+  buffers_free(in, n);
+}
+
+void
+hdem_domain_reverse_add(HdemSim *sim, double *a, int stride)
+{
+  HdemDomain *d = sim->domain;
+  int n = d->size;
+  GByteArray **out = buffers_new(n), **in = buffers_new(n);
+  for (int r = 0; r < n; r++) {
+    gint64 g0 = d->n_owned + d->recv[r], g1 = d->n_owned + d->recv[r + 1];
+    g_byte_array_append(out[r], (const guint8 *)(a + g0 * stride),
+                        (guint)((gsize)(g1 - g0) * (gsize)stride * sizeof(double)));
+  }
+  hdem_mpi_exchange(out, in);
+  for (int r = 0; r < n; r++) {
+    const double *s = (const double *)in[r]->data;
+    for (guint k = 0; k < d->send[r]->len; k++, s += stride) {
+      gint64 i = g_array_index(d->send[r], gint64, k);
+      for (int c = 0; c < stride; c++) a[i * stride + c] += s[c];
+    }
+  }
+  buffers_free(out, n);
+  buffers_free(in, n);
+}
+
+int
+hdem_domain_begin_forces(HdemSim *sim, GError **error)
+{
+  HdemDomain *d = sim->domain;
+  HdemBalls *B = &sim->balls;
+  double need = d->built_id == NULL || B->n != d->owned_built ||
+                hdem_neighbor_needs_rebuild(&sim->nb, B, &sim->walls) != HDEM_REBUILD_NONE;
+  hdem_mpi_reduce(&need, 1, HDEM_MPI_MAX);
+  int rebuilt = need > 0;
+  if (rebuilt) {
+    if (!rebuild(sim, error)) return -1;
+  } else {
+    forward(sim);
+  }
+  B->n = d->n_owned + d->n_ghost;
+  sim->ghosts_from = d->n_owned;
+  return rebuilt;
+}
+
+void
+hdem_domain_end_forces(HdemSim *sim, gboolean forces)
+{
+  HdemDomain *d = sim->domain;
+  if (forces) {
+    hdem_domain_reverse_add(sim, &sim->balls.f[0][0], 3);
+    hdem_domain_reverse_add(sim, &sim->balls.t[0][0], 3);
+  }
+  sim->balls.n = d->n_owned;
+}
+
+/* ---------------- output ---------------- */
+
+static int
+compare_id(gconstpointer a, gconstpointer b)
+{
+  int64_t x = ((const BallRecord *)a)->id, y = ((const BallRecord *)b)->id;
+  return (x > y) - (x < y);
+}
+
+void
+hdem_domain_gather_begin(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  HdemBalls *B = &sim->balls;
+  HdemBonds *Bd = &sim->bonds;
+  int n = d->size;
+  GByteArray **out = buffers_new(n), **in = buffers_new(n);
+  for (gint64 i = 0; i < B->n; i++) pack_ball(out[0], B, i);
+  gsize brec = sizeof(BondHead) + Bd->n_hist * sizeof(double);
+  GByteArray **bout = buffers_new(n), **bin = buffers_new(n);
+  for (gint64 k = 0; k < Bd->n; k++) {
+    BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], 0};
+    g_byte_array_append(bout[0], (const guint8 *)&h, sizeof h);
+    g_byte_array_append(bout[0], (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
+                        (guint)(Bd->n_hist * sizeof(double)));
+  }
+  /* the breaks: time, ids, type, mode and history, as doubles */
+  gsize nbh = 5 + Bd->n_hist;
+  GByteArray **kout = buffers_new(n), **kin = buffers_new(n);
+  for (guint k = 0; k < Bd->breaks->len; k++) {
+    const HdemBondBreak *br = &g_array_index(Bd->breaks, HdemBondBreak, k);
+    double v[5] = {br->time, (double)br->id_i, (double)br->id_j, br->type, br->mode};
+    g_byte_array_append(kout[0], (const guint8 *)v, sizeof v);
+    g_byte_array_append(kout[0], (const guint8 *)&g_array_index(Bd->break_hist, double, k * Bd->n_hist),
+                        (guint)(Bd->n_hist * sizeof(double)));
+  }
+  hdem_mpi_exchange(out, in);
+  hdem_mpi_exchange(bout, bin);
+  hdem_mpi_exchange(kout, kin);
+  if (d->rank == 0) {
+    GArray *all = g_array_new(FALSE, FALSE, sizeof(BallRecord));
+    for (int r = 0; r < n; r++)
+      g_array_append_vals(all, in[r]->data, in[r]->len / sizeof(BallRecord));
+    g_array_sort(all, compare_id);
+    d->saved_balls = *B;
+    d->saved_bonds = *Bd;
+    hdem_balls_init(B);
+    for (guint k = 0; k < all->len; k++) {
+      const BallRecord *rec = &g_array_index(all, BallRecord, k);
+      unpack_ball(B, hdem_balls_insert(B, rec->id), rec);
+    }
+    g_array_free(all, TRUE);
+    hdem_bonds_init(Bd, d->saved_bonds.n_hist);
+    for (int r = 0; r < n; r++) {
+      for (gsize off = 0; off + brec <= bin[r]->len; off += brec) {
+        BondHead h;
+        memcpy(&h, bin[r]->data + off, sizeof h);
+        gint64 k = hdem_bonds_add(Bd, hdem_balls_index(B, h.a), hdem_balls_index(B, h.b),
+                                  (gint16)h.type);
+        memcpy(Bd->hist + (gsize)k * Bd->n_hist, bin[r]->data + off + sizeof h,
+               Bd->n_hist * sizeof(double));
+      }
+      for (gsize off = 0; off + nbh * sizeof(double) <= kin[r]->len; off += nbh * sizeof(double)) {
+        const double *v = (const double *)(kin[r]->data + off);
+        HdemBondBreak br = {v[0], (int64_t)v[1], (int64_t)v[2], (int32_t)v[3], (int32_t)v[4]};
+        g_array_append_val(Bd->breaks, br);
+        g_array_append_vals(Bd->break_hist, v + 5, Bd->n_hist);
+      }
+    }
+    Bd->installed = d->saved_bonds.installed;
+    d->gathered = TRUE;
+  }
+  buffers_free(out, n), buffers_free(in, n);
+  buffers_free(bout, n), buffers_free(bin, n);
+  buffers_free(kout, n), buffers_free(kin, n);
+}
+
+void
+hdem_domain_gather_end(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  if (!d->gathered) return;
+  hdem_balls_clear(&sim->balls);
+  hdem_bonds_clear(&sim->bonds);
+  sim->balls = d->saved_balls;
+  sim->bonds = d->saved_bonds;
+  d->gathered = FALSE;
+}
