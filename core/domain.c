@@ -6,6 +6,7 @@
 #include "sim.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define BINS 4096 /* histogram bins of the load-balancing cut */
@@ -25,6 +26,9 @@ struct HdemDomain {
   gint64 n_built;
   gint64 owned_built;  /* own balls when the lists were built */
   gboolean replicated; /* every rank still holds every ball (before the first cut) */
+  gboolean debug;      /* HEMPDEM_DEBUG_DOMAIN: check the global counts every step */
+  gint64 checked;      /* balls over all ranks at the last check, -1 before the first */
+  gint64 removed;      /* own balls removed since the last check */
   /* what rank 0 set aside while the gathered balls are in the store */
   HdemBalls saved_balls;
   HdemBonds saved_bonds;
@@ -136,6 +140,8 @@ hdem_domain_start(HdemSim *sim, GError **error)
   d->replicated = TRUE;
   d->axis = -1;
   d->n_owned = sim->balls.n;
+  d->debug = g_getenv("HEMPDEM_DEBUG_DOMAIN") != NULL;
+  d->checked = -1;
   sim->domain = d;
   return TRUE;
 }
@@ -167,8 +173,9 @@ hdem_domain_ball_total(const HdemDomain *d)
 }
 
 gint64
-hdem_domain_store_len(const HdemDomain *d)
+hdem_domain_removing(HdemDomain *d, gint64 count)
 {
+  d->removed += count;
   return d->n_owned + d->n_ghost;
 }
 
@@ -459,6 +466,8 @@ rebuild(HdemSim *sim, GError **error)
     }
   if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) g_free(hdem_sim_sort_balls(sim));
   d->n_owned = B->n;
+  gint64 moved = 0; /* balls that arrived here */
+  for (int r = 0; r < n; r++) moved += (gint64)(in_balls[r]->len / sizeof(BallRecord));
 
   /* ghosts after them, by rank */
   GByteArray **out_ghosts = buffers_new(n), **in_ghosts = buffers_new(n);
@@ -488,6 +497,12 @@ rebuild(HdemSim *sim, GError **error)
   concat(arrived, in_bonds, n);
   gboolean ok = add_bonds(sim, o.kept_bonds, error) && add_bonds(sim, arrived, error);
   g_byte_array_unref(arrived);
+  if (!hdem_mpi_all(ok) && ok) { /* another rank failed: all stop */
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "domain decomposition: another rank failed in the rebuild at step %" G_GINT64_FORMAT,
+                sim->step);
+    ok = FALSE;
+  }
 
   /* the lists over own balls and ghosts, histories by id */
   B->n = d->n_owned + d->n_ghost;
@@ -519,15 +534,114 @@ rebuild(HdemSim *sim, GError **error)
   d->n_built = B->n;
   d->owned_built = d->n_owned;
   d->replicated = FALSE;
-  double total = (double)d->n_owned;
-  hdem_mpi_reduce(&total, 1, HDEM_MPI_SUM);
-  d->n_total = (gint64)total;
+  gint64 crossing = 0; /* bonds with an end on another rank */
+  for (gint64 k = 0; k < sim->bonds.n; k++) crossing += sim->bonds.j[k] >= d->n_owned;
+  double totals[3] = {(double)d->n_owned, (double)moved, (double)crossing};
+  hdem_mpi_reduce(totals, 3, HDEM_MPI_SUM);
+  d->n_total = (gint64)totals[0];
+  if (d->debug && d->rank == 0)
+    g_printerr("hempdem: domain: step %" G_GINT64_FORMAT ": rebuilt, %g balls moved to another "
+               "rank, %g bonds across ranks\n",
+               sim->step, totals[1], totals[2]);
 
   buffers_free(o.balls, n), buffers_free(o.pairs, n), buffers_free(o.walls, n);
   buffers_free(o.bonds, n);
   g_byte_array_unref(o.kept_bonds);
   buffers_free(in_balls, n), buffers_free(in_pairs, n), buffers_free(in_walls, n);
   buffers_free(in_bonds, n);
+  return ok;
+}
+
+void
+hdem_domain_note_breaks(HdemSim *sim)
+{
+  HdemDomain *d = sim->domain;
+  const HdemBonds *Bd = &sim->bonds;
+  for (gint64 k = 0; d->debug && k < Bd->n; k++)
+    if (Bd->status[k] && Bd->j[k] >= d->n_owned)
+      g_printerr("hempdem: domain: step %" G_GINT64_FORMAT ": bond %" G_GINT64_FORMAT
+                 "-%" G_GINT64_FORMAT " broke across ranks (on rank %d)\n",
+                 sim->step, (gint64)sim->balls.id[Bd->i[k]], (gint64)sim->balls.id[Bd->j[k]],
+                 d->rank);
+}
+
+/* ---------------- the debug check ---------------- */
+
+static int
+compare_i64(const void *a, const void *b)
+{
+  int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+  return (x > y) - (x < y);
+}
+
+/* The int64 keys every rank put in out[0], on rank 0: TRUE there when no
+ * two are equal, with their number in *count. */
+static gboolean
+unique_on_root(HdemDomain *d, GByteArray **out, gint64 *count)
+{
+  GByteArray **in = buffers_new(d->size);
+  hdem_mpi_exchange(out, in);
+  gboolean ok = TRUE;
+  *count = 0;
+  if (d->rank == 0) {
+    GByteArray *all = g_byte_array_new();
+    concat(all, in, d->size);
+    gsize n = all->len / sizeof(int64_t);
+    int64_t *key = (int64_t *)all->data;
+    qsort(key, n, sizeof *key, compare_i64);
+    for (gsize k = 1; k < n && ok; k++) ok = key[k - 1] != key[k];
+    *count = (gint64)n;
+    g_byte_array_unref(all);
+  }
+  buffers_free(in, d->size);
+  return ok;
+}
+
+/* Every ball on exactly one rank, every intact bond on exactly one, none
+ * lost: the ball count falls only by removals, and intact plus broken
+ * bonds are all that were installed. Collective; rank 0 judges. */
+static gboolean
+debug_check(HdemSim *sim, GError **error)
+{
+  HdemDomain *d = sim->domain;
+  const HdemBalls *B = &sim->balls;
+  const HdemBonds *Bd = &sim->bonds;
+  GByteArray **ids = buffers_new(d->size), **bonds = buffers_new(d->size);
+  g_byte_array_append(ids[0], (const guint8 *)B->id, (guint)(d->n_owned * sizeof(int64_t)));
+  for (gint64 k = 0; k < Bd->n; k++) {
+    int64_t a = B->id[Bd->i[k]], b = B->id[Bd->j[k]];
+    int64_t key = MIN(a, b) * (1 << 30) + MAX(a, b); /* ids below 2^30 in a debug run */
+    g_byte_array_append(bonds[0], (const guint8 *)&key, sizeof key);
+  }
+  double counts[2] = {(double)d->removed, (double)Bd->breaks->len};
+  hdem_mpi_reduce(counts, 2, HDEM_MPI_SUM);
+  d->removed = 0;
+  gint64 n_balls, n_bonds;
+  gboolean ok = unique_on_root(d, ids, &n_balls);
+  gboolean bonds_ok = unique_on_root(d, bonds, &n_bonds);
+  buffers_free(ids, d->size);
+  buffers_free(bonds, d->size);
+  char *why = NULL;
+  if (d->rank == 0) {
+    if (!ok)
+      why = g_strdup("a ball is on two ranks");
+    else if (!bonds_ok)
+      why = g_strdup("a bond is on two ranks");
+    else if (d->checked >= 0 && n_balls != d->checked - (gint64)counts[0])
+      why = g_strdup_printf("%" G_GINT64_FORMAT " balls, expected %" G_GINT64_FORMAT, n_balls,
+                            d->checked - (gint64)counts[0]);
+    else if (n_bonds + (gint64)counts[1] != Bd->installed)
+      why = g_strdup_printf("%" G_GINT64_FORMAT " intact and %g broken bonds of %" G_GINT64_FORMAT
+                            " installed",
+                            n_bonds, counts[1], Bd->installed);
+  }
+  d->checked = n_balls;
+  ok = hdem_mpi_all(why == NULL);
+  if (!ok)
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "domain decomposition check failed at step %" G_GINT64_FORMAT ": %s", sim->step,
+                why ? why : "(see rank 0)");
+  g_free(why);
   return ok;
 }
 
@@ -601,6 +715,7 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
   } else {
     forward(sim);
   }
+  if (d->debug && !debug_check(sim, error)) return -1;
   B->n = d->n_owned + d->n_ghost;
   sim->ghosts_from = d->n_owned;
   return rebuilt;
@@ -624,6 +739,16 @@ compare_id(gconstpointer a, gconstpointer b)
 {
   int64_t x = ((const BallRecord *)a)->id, y = ((const BallRecord *)b)->id;
   return (x > y) - (x < y);
+}
+
+/* Break records (time, i, j, ...) by time, then ball ids. */
+static int
+compare_break(const void *a, const void *b)
+{
+  const double *x = a, *y = b;
+  for (int k = 0; k < 3; k++)
+    if (x[k] != y[k]) return x[k] < y[k] ? -1 : 1;
+  return 0;
 }
 
 void
@@ -670,6 +795,17 @@ hdem_domain_gather_begin(HdemSim *sim)
     }
     g_array_free(all, TRUE);
     hdem_bonds_init(Bd, d->saved_bonds.n_hist);
+    GByteArray *breaks = g_byte_array_new(); /* in order of time, as on one rank */
+    concat(breaks, kin, n);
+    gsize nb = breaks->len / (nbh * sizeof(double));
+    qsort(breaks->data, nb, nbh * sizeof(double), compare_break);
+    for (gsize k = 0; k < nb; k++) {
+      const double *v = (const double *)breaks->data + k * nbh;
+      HdemBondBreak br = {v[0], (int64_t)v[1], (int64_t)v[2], (int32_t)v[3], (int32_t)v[4]};
+      g_array_append_val(Bd->breaks, br);
+      g_array_append_vals(Bd->break_hist, v + 5, Bd->n_hist);
+    }
+    g_byte_array_unref(breaks);
     for (int r = 0; r < n; r++) {
       for (gsize off = 0; off + brec <= bin[r]->len; off += brec) {
         BondHead h;
@@ -678,12 +814,6 @@ hdem_domain_gather_begin(HdemSim *sim)
                                   (gint16)h.type);
         memcpy(Bd->hist + (gsize)k * Bd->n_hist, bin[r]->data + off + sizeof h,
                Bd->n_hist * sizeof(double));
-      }
-      for (gsize off = 0; off + nbh * sizeof(double) <= kin[r]->len; off += nbh * sizeof(double)) {
-        const double *v = (const double *)(kin[r]->data + off);
-        HdemBondBreak br = {v[0], (int64_t)v[1], (int64_t)v[2], (int32_t)v[3], (int32_t)v[4]};
-        g_array_append_val(Bd->breaks, br);
-        g_array_append_vals(Bd->break_hist, v + 5, Bd->n_hist);
       }
     }
     Bd->installed = d->saved_bonds.installed;

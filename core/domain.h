@@ -44,13 +44,18 @@ void hdem_domain_end_forces(HdemSim *sim, gboolean forces);
  * `a`) to their owners' (the stiffness sums of the time-step estimate). */
 void hdem_domain_reverse_add(HdemSim *sim, double *a, int stride);
 
+/* With HEMPDEM_DEBUG_DOMAIN, tells stderr of the bonds breaking in this
+ * evaluation with an end on another rank. */
+void hdem_domain_note_breaks(HdemSim *sim);
+
 /* v summed over the ranks of a decomposed sim (v itself on one rank). */
 double hdem_domain_sum(const HdemSim *sim, double v);
 
 /* Balls over all ranks. */
 gint64 hdem_domain_ball_total(const HdemDomain *d);
-/* Own balls and ghosts: the indices the bonds may refer to. */
-gint64 hdem_domain_store_len(const HdemDomain *d);
+/* Notes that `count` own balls are being removed; returns the length of
+ * the store with the ghosts (the indices the bonds may refer to). */
+gint64 hdem_domain_removing(HdemDomain *d, gint64 count);
 
 /* Rank 0 swaps in every rank's balls and bonds (ordered by ball id) for
  * writing results; the others keep theirs. Collective. Undo with

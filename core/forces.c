@@ -862,6 +862,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   run_phase(sim, walls_phase, sim->chunks_walls, &sums, &pass);
   run_phase(sim, bonds_phase, sim->chunks_bonds, &sums, &pass);
   if (sums.broken) {
+    if (sim->domain) hdem_domain_note_breaks(sim);
     /* a bond that breaks in this step has already stopped acting */
     hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
   }

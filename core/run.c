@@ -536,7 +536,7 @@ run_member(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMe
     return "failed";
   }
   const char *status = run_sim(sim, dir, show_progress, NULL, error);
-  if (*error && (!opt->quiet || hdem_mpi_rank() == 0))
+  if (*error)
     g_printerr("hempdem: %s: run failed: %s\n", dir, *error);
   else if (!opt->quiet)
     g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
