@@ -103,3 +103,7 @@ endif
 # sweeps over 2 MPI ranks equal the serial sweep (skipped without MPI in the build)
 test('mpi', python3, args : [files('test_mpi.py'), hempdem_exe, test_plugin_dir],
   depends : [hempdem_exe, test_plugin] + tree_plugins, timeout : 300, suite : 'cli')
+
+# one experiment decomposed over 1, 2 and 4 MPI ranks (skipped without MPI in the build)
+test('domain', python3, args : [files('test_domain.py'), hempdem_exe],
+  depends : [hempdem_exe] + tree_plugins, timeout : 300, suite : 'cli')

@@ -72,9 +72,9 @@ CALIBRATE = FIBRE + f"""calibrate:
 """
 
 
-def run(args, mpi=0, quiet=True):
+def run(args, mpi=0, quiet=True, env=None):
     cmd = ([MPIRUN, "-n", str(mpi)] if mpi else []) + [HEMPDEM, "run"] + (["--quiet"] if quiet else []) + args
-    env = dict(MPI_ENV)
+    env = dict(MPI_ENV, **(env or {}))
     if mpi and "ASAN_OPTIONS" in env:
         # under the sanitizer build: Open MPI's components leak at MPI_Finalize and are
         # unloaded by then (unnamed frames no suppression can match); ours are checked by

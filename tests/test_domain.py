@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+"""One experiment over MPI ranks by domain decomposition (issue 9, core/domain.h):
+`mpirun -n N hempdem run experiment.yaml` gives the one-rank physics to round-off
+while balls migrate between ranks with their contact histories, a bond across the
+rank boundary breaks exactly once, and every ball and bond stays on exactly one rank
+(the HEMPDEM_DEBUG_DOMAIN check, every step). Machines that read the balls
+themselves, and features not decomposed yet, are refused with a clear error.
+
+Usage: test_domain.py HEMPDEM (run by meson test; skipped, exit 77, without mpirun or
+without MPI in the build)."""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import test_mpi  # noqa: E402  (mpirun, its environment, the sanitizer's settings)
+
+# A bed of 744 balls in two interleaved lattices, overlapping slightly, pressed and
+# sheared by a lid moving at 2 m/s along x, the axis the ranks' slabs are cut along:
+# the top layers are dragged across the cuts (balls migrate with touching contacts).
+SHEAR = """hempdem: 1
+name: shear
+materials:
+  grain: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}
+  steel: {kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.8}
+contacts:
+  - {between: [grain, grain], model: linear}
+  - {between: [grain, steel], model: linear}
+solver: {timestep: 8e-7 s, damping: {local: 0.1}, gravity: [0, 0, -9.81 m/s^2], duration: 2 ms}
+machine:
+  plugin: scene
+  params:
+    walls:
+      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
+      - {name: side, type: plane, point: [0, 0, 0], normal: [1, 0, 0], material: steel}
+      - {name: side, type: plane, point: [32.5 mm, 0, 0], normal: [-1, 0, 0], material: steel}
+      - {name: side, type: plane, point: [0, 0, 0], normal: [0, 1, 0], material: steel}
+      - {name: side, type: plane, point: [0, 16.5 mm, 0], normal: [0, -1, 0], material: steel}
+      - {name: lid, type: plane, point: [0, 0, 11.9 mm], normal: [0, 0, -1], material: steel,
+         velocity: [2 m/s, 0, -0.2 m/s]}
+    import: [{file: lattice.txt, material: grain, radius: 1 mm}]
+histories:
+  - {name: ek, quantity: energy.kinetic}
+  - {name: strain, quantity: energy.strain}
+  - {name: contacts, quantity: contacts.count}
+  - {name: lid_fx, quantity: wall.force, wall: lid, component: x}
+  - {name: damping, quantity: energy.damping}
+  - {name: ball40, quantity: ball.position, id: 40}
+output: {history_every: 50, snapshot_every: 0.5 ms}
+"""
+
+
+def lattice(path):
+    r, s = 1e-3, 1.99e-3
+    with open(path, "w") as f:
+        f.write("x y z\n")
+        for k in range(6):
+            for j in range(8):
+                for i in range(16 - k % 2):
+                    f.write(f"{r + i * s + (k % 2) * 0.995e-3!r} {r + j * s!r} {r + k * s!r}\n")
+
+
+# Ten balls bonded in a row, pulled at 0.5 m/s by the last; the middle bond (4-5,
+# which the cut between two ranks crosses) is the weakest and breaks first.
+def fibre():
+    balls = "\n".join(
+        f"      - {{position: [{0.3 * k:.1f} mm, 0, 0], radius: 0.15 mm, material: fibre, "
+        f"velocity: [{0.5 if k == 9 else 0} m/s, 0, 0], fixed: {'true' if k in (0, 9) else 'false'}}}"
+        for k in range(10))
+    bonds = "\n".join(f"      - {{type: {'weak' if k == 4 else 'fibre'}, ids: [{k}, {k + 1}]}}"
+                      for k in range(9))
+    pb = "model: parallel_bond, params: {kn: 1e14 Pa/m, ks: 1e14 Pa/m, radius_multiplier: 1"
+    return f"""hempdem: 1
+name: fibre
+materials:
+  fibre: {{density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 1.0}}
+contacts: [{{between: [fibre, fibre], model: linear}}]
+bonds:
+  fibre: {{{pb}, tensile_strength: 343 MPa, shear_strength: 343 MPa}}}}
+  weak: {{{pb}, tensile_strength: 200 MPa, shear_strength: 200 MPa}}}}
+solver: {{timestep: auto, damping: {{local: 0.7}}, gravity: [0, 0, 0], duration: 5e-5 s}}
+machine:
+  plugin: scene
+  params:
+    balls:
+{balls}
+    bonds:
+{bonds}
+histories:
+  - {{name: ek, quantity: energy.kinetic}}
+  - {{name: x5, quantity: ball.position, id: 5, component: x}}
+  - {{name: bonds, quantity: bonds.count}}
+  - {{name: broken, quantity: bonds.broken}}
+  - {{name: ebond, quantity: energy.bond}}
+output: {{history_every: 100, snapshot_every: 5000}}
+"""
+
+
+def snapshots(path):
+    """Every snapshot's positions and velocities, rows in ball-id order."""
+    out = []
+    with h5py.File(path, "r") as f:
+        for name in sorted(f["snapshots"]):
+            g = f["snapshots"][name]
+            order = np.argsort(g["id"][()])
+            out.append({k: g[k][()][order] for k in ("id", "position", "velocity")})
+    return out
+
+
+def histories(path):
+    with h5py.File(path, "r") as f:
+        return {k: f["histories"][k][()][:, 1] for k in f["histories"]}
+
+
+class Domain(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="hempdem-domain-")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def write(self, name, text):
+        path = os.path.join(self.tmp, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def run_ranks(self, cfg, out, ranks, debug=True):
+        env = {"HEMPDEM_DEBUG_DOMAIN": "1", "OMP_NUM_THREADS": "1"} if debug else {}
+        r = test_mpi.run([cfg, "--out", out], mpi=ranks, env=env)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            self.assertEqual(json.load(f).get("ranks"), ranks if ranks > 1 else None)
+        return r.stderr
+
+    def test_sheared_bed_on_1_2_4_ranks(self):
+        lattice(os.path.join(self.tmp, "lattice.txt"))
+        cfg = self.write("shear.yaml", SHEAR)
+        one = os.path.join(self.tmp, "shear1")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s1, h1 = snapshots(os.path.join(one, "results.h5")), histories(os.path.join(one, "results.h5"))
+        self.assertEqual(len(s1), 5)
+        for ranks in (2, 4):
+            out = os.path.join(self.tmp, f"shear{ranks}")
+            log = self.run_ranks(cfg, out, ranks)
+            # balls did move between ranks at the rebuilds (the debug log counts them)
+            moved = [int(m) for m in re.findall(r"rebuilt, (\d+) balls moved", log)]
+            self.assertGreater(len(moved), 10, log)
+            self.assertGreater(sum(moved), 50, log)
+            sn, hn = snapshots(os.path.join(out, "results.h5")), histories(os.path.join(out, "results.h5"))
+            self.assertEqual(len(sn), len(s1))
+            for a, b in zip(s1, sn):
+                self.assertTrue(np.array_equal(a["id"], b["id"]))  # every ball once
+            # 0.5 ms (625 steps, after ~10 rebuilds with migration): round-off. Measured
+            # 1e-15 m; losing the histories of migrating contacts gives 8e-6 m.
+            self.assertLess(np.abs(s1[1]["position"] - sn[1]["position"]).max(), 1e-12)
+            self.assertLess(np.abs(s1[1]["velocity"] - sn[1]["velocity"]).max(), 1e-9)
+            for k in ("ek", "strain", "lid_fx", "damping"):
+                scale = np.abs(h1[k]).max()
+                self.assertLess(np.abs(h1[k][:11] - hn[k][:11]).max(), 1e-9 * scale, k)
+            self.assertTrue(np.array_equal(h1["contacts"][:11], hn["contacts"][:11]))
+            # 2 ms: the round-off has grown in the sheared bed (measured 2e-11 m)
+            self.assertLess(np.abs(s1[-1]["position"] - sn[-1]["position"]).max(), 1e-8)
+            self.assertLess(np.abs(h1["ball40.z"] - hn["ball40.z"]).max(), 1e-8)
+
+    def test_bond_across_ranks_breaks_once(self):
+        cfg = self.write("fibre.yaml", fibre())
+        one, two = os.path.join(self.tmp, "fibre1"), os.path.join(self.tmp, "fibre2")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        log = self.run_ranks(cfg, two, 2)
+        self.assertRegex(log, r"step 0: rebuilt, 0 balls moved to another rank, 1 bonds across")
+        self.assertEqual(len(re.findall(r"bond 4-5 broke across ranks", log)), 1, log)
+        self.assertEqual(len(re.findall(r"broke across ranks", log)), 1, log)
+        breaks = []
+        for d in (one, two):
+            with h5py.File(os.path.join(d, "results.h5"), "r") as f:
+                breaks.append({k: f["bonds/breaks"][k][()] for k in ("time", "i", "j", "mode")})
+        self.assertEqual(list(breaks[0]["i"]), [4])
+        self.assertEqual(list(breaks[0]["j"]), [5])
+        for k in breaks[0]:  # the same break at the same step
+            self.assertTrue(np.array_equal(breaks[0][k], breaks[1][k]), k)
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        self.assertTrue(np.array_equal(h1["bonds"], h2["bonds"]))
+        self.assertEqual(h2["bonds"][-1], 8)
+        self.assertEqual(h2["broken"][-1], 1)
+        for k in ("ek", "x5", "ebond"):
+            self.assertLess(np.abs(h1[k] - h2[k]).max(), 1e-12 * np.abs(h1[k]).max(), k)
+
+    def test_refused_with_a_reason(self):
+        tensile = self.write("tensile.yaml", test_mpi.FIBRE)
+        r = test_mpi.run([tensile, "--out", os.path.join(self.tmp, "refused")], mpi=2)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("machine tensile_tester does not declare that it can run over 2 MPI ranks",
+                      r.stderr)
+        self.assertIn("run it without mpirun", r.stderr)
+        clumps = self.write("clumps.yaml", SHEAR.replace(
+            "    import:", "    particles: [{template: stem, outer_diameter: 6 mm, wall_thickness: 2 mm,\n"
+            "                 length: 8 mm, as: clump, material: grain, count: 1,\n"
+            "                 region: {type: box, lo: [5 mm, 3 mm, 15 mm], hi: [25 mm, 13 mm, 30 mm]}}]\n"
+            "    import:"))
+        lattice(os.path.join(self.tmp, "lattice.txt"))
+        r = test_mpi.run([clumps, "--out", os.path.join(self.tmp, "refused2")], mpi=2)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("does not support clumps yet", r.stderr)
+
+
+if __name__ == "__main__":
+    test_mpi.HEMPDEM = os.path.abspath(sys.argv.pop(1))
+    version = subprocess.run([test_mpi.HEMPDEM, "--version"], capture_output=True, text=True).stdout
+    if test_mpi.MPIRUN is None or "MPI" not in version:
+        print("skipped: " + ("no mpirun" if test_mpi.MPIRUN is None else "hempdem built without MPI"))
+        sys.exit(77)
+    unittest.main()
