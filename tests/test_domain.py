@@ -58,6 +58,35 @@ output: {history_every: 50, snapshot_every: 0.5 ms}
 """
 
 
+POUR = """hempdem: 1
+name: pour
+seed: 1
+materials:
+  grain: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}
+  steel: {kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.3}
+contacts:
+  - {between: [grain, grain], model: linear}
+  - {between: [grain, steel], model: linear}
+solver: {timestep: 4e-6 s, damping: {local: 0.3}, gravity: [0, 0, -9.81 m/s^2], duration: 0.2 s}
+machine:
+  plugin: scene
+  params:
+    walls:
+      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
+      - {name: box, type: plane, point: [-12 mm, 0, 0], normal: [1, 0, 0], material: steel}
+      - {name: box, type: plane, point: [12 mm, 0, 0], normal: [-1, 0, 0], material: steel}
+      - {name: box, type: plane, point: [0, -12 mm, 0], normal: [0, 1, 0], material: steel}
+      - {name: box, type: plane, point: [0, 12 mm, 0], normal: [0, -1, 0], material: steel}
+    generate:
+      - {region: {type: box, lo: [-12 mm, -12 mm, 0], hi: [12 mm, 12 mm, 80 mm]}, count: 800,
+         radius: 1.2 mm, radius_max: 1.5 mm, material: grain}
+histories:
+  - {name: ek, quantity: energy.kinetic}
+  - {name: contacts, quantity: contacts.count}
+output: {history_every: 0.005 s, snapshot_every: 0.02 s}
+"""
+
+
 def lattice(path):
     r, s = 1e-3, 1.99e-3
     with open(path, "w") as f:
@@ -197,6 +226,24 @@ class Domain(unittest.TestCase):
         self.assertEqual(h2["broken"][-1], 1)
         for k in ("ek", "x5", "ebond"):
             self.assertLess(np.abs(h1[k] - h2[k]).max(), 1e-12 * np.abs(h1[k]).max(), k)
+
+    def test_settled_pour_same_statistics(self):
+        """800 balls poured into a box and settled (0.2 s, 50k steps): the runs part by
+        round-off within a few thousand steps, then agree as two pours do."""
+        cfg = self.write("pour.yaml", POUR)
+        one, two = os.path.join(self.tmp, "pour1"), os.path.join(self.tmp, "pour2")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.run_ranks(cfg, two, 2, debug=False)
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        s1, s2 = snapshots(os.path.join(one, "results.h5")), snapshots(os.path.join(two, "results.h5"))
+        # the same fill and the same free fall at first
+        self.assertLess(np.abs(s1[1]["position"] - s2[1]["position"]).max(), 1e-12)
+        for h in (h1, h2):  # settled: the kinetic energy fell by 100x from its peak
+            self.assertLess(h["ek"][-1], 1e-2 * h["ek"].max())
+        z1, z2 = s1[-1]["position"][:, 2].mean(), s2[-1]["position"][:, 2].mean()
+        self.assertLess(abs(z2 / z1 - 1), 0.01)  # measured 0.03 %
+        self.assertLess(abs(h2["contacts"][-1] / h1["contacts"][-1] - 1), 0.1)  # 4 %
 
     def test_refused_with_a_reason(self):
         tensile = self.write("tensile.yaml", test_mpi.FIBRE)
