@@ -450,10 +450,10 @@ rebuild(HdemSim *sim, GError **error)
   g_free(dest);
   GByteArray **in_balls = buffers_new(n), **in_pairs = buffers_new(n), **in_walls = buffers_new(n),
              **in_bonds = buffers_new(n);
-  hdem_mpi_exchange(o.balls, in_balls);
-  hdem_mpi_exchange(o.pairs, in_pairs);
-  hdem_mpi_exchange(o.walls, in_walls);
-  hdem_mpi_exchange(o.bonds, in_bonds);
+  hdem_mpi_exchange(o.balls, in_balls, FALSE);
+  hdem_mpi_exchange(o.pairs, in_pairs, FALSE);
+  hdem_mpi_exchange(o.walls, in_walls, FALSE);
+  hdem_mpi_exchange(o.bonds, in_bonds, FALSE);
 
   /* the own balls: those that stay, then the arrivals; old ghosts are gone */
   g_hash_table_remove_all(d->ghost);
@@ -472,7 +472,7 @@ rebuild(HdemSim *sim, GError **error)
   /* ghosts after them, by rank */
   GByteArray **out_ghosts = buffers_new(n), **in_ghosts = buffers_new(n);
   send_ghosts(sim, out_ghosts);
-  hdem_mpi_exchange(out_ghosts, in_ghosts);
+  hdem_mpi_exchange(out_ghosts, in_ghosts, FALSE);
   gint64 count = 0;
   for (int r = 0; r < n; r++) count += (gint64)(in_ghosts[r]->len / sizeof(BallRecord));
   hdem_balls_reserve(B, d->n_owned + count);
@@ -580,7 +580,7 @@ static gboolean
 unique_on_root(HdemDomain *d, GByteArray **out, gint64 *count)
 {
   GByteArray **in = buffers_new(d->size);
-  hdem_mpi_exchange(out, in);
+  hdem_mpi_exchange(out, in, FALSE);
   gboolean ok = TRUE;
   *count = 0;
   if (d->rank == 0) {
@@ -647,58 +647,107 @@ debug_check(HdemSim *sim, GError **error)
 
 /* ---------------- every step ---------------- */
 
-/* The ghosts' positions and velocities from their owners. */
+/* Values of the ghosts move between the ranks in a fixed order: rank r
+ * sends its balls send[r][k], k = 0, 1, ..., and they are its ghosts
+ * recv[r] + k here. `pack` fills `width` doubles of a ball; `unpack` takes
+ * them for a ghost (forward) or adds them to an own ball (reverse). */
+typedef void (*GhostFn)(HdemSim *sim, gint64 i, double *v, void *data);
+
 static void
-forward(HdemSim *sim)
+ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn unpack,
+               void *data)
 {
   HdemDomain *d = sim->domain;
-  HdemBalls *B = &sim->balls;
   int n = d->size;
   GByteArray **out = buffers_new(n), **in = buffers_new(n);
-  for (int r = 0; r < n; r++)
-    for (guint k = 0; k < d->send[r]->len; k++) {
-      gint64 i = g_array_index(d->send[r], gint64, k);
-      double s[9];
-      memcpy(s, B->x[i], 3 * sizeof(double));
-      memcpy(s + 3, B->v[i], 3 * sizeof(double));
-      memcpy(s + 6, B->w[i], 3 * sizeof(double));
-      g_byte_array_append(out[r], (const guint8 *)s, sizeof s);
-    }
-  hdem_mpi_exchange(out, in);
+  double *v = g_new(double, width);
   for (int r = 0; r < n; r++) {
-    gint64 g = d->n_owned + d->recv[r];
+    gint64 sends = (gint64)d->send[r]->len, ghosts = d->recv[r + 1] - d->recv[r];
+    gint64 k_out = reverse ? ghosts : sends, k_in = reverse ? sends : ghosts;
+    for (gint64 k = 0; k < k_out; k++) {
+      pack(sim, reverse ? d->n_owned + d->recv[r] + k : g_array_index(d->send[r], gint64, k), v,
+           data);
+      g_byte_array_append(out[r], (const guint8 *)v, (guint)(width * sizeof(double)));
+    }
+    g_byte_array_set_size(in[r], (guint)(k_in * width * (gint64)sizeof(double)));
+  }
+  hdem_mpi_exchange(out, in, TRUE);
+  for (int r = 0; r < n; r++) {
     const double *s = (const double *)in[r]->data;
-    for (gint64 k = 0; k < d->recv[r + 1] - d->recv[r]; k++, g++, s += 9) {
-      memcpy(B->x[g], s, 3 * sizeof(double));
-      memcpy(B->v[g], s + 3, 3 * sizeof(double));
-      memcpy(B->w[g], s + 6, 3 * sizeof(double));
+    gint64 k_in = reverse ? (gint64)d->send[r]->len : d->recv[r + 1] - d->recv[r];
+    for (gint64 k = 0; k < k_in; k++, s += width) {
+      memcpy(v, s, width * sizeof(double));
+      unpack(sim, reverse ? g_array_index(d->send[r], gint64, k) : d->n_owned + d->recv[r] + k, v,
+             data);
     }
   }
+  g_free(v);
   buffers_free(out, n);
   buffers_free(in, n);
+}
+
+static void
+pack_motion(HdemSim *sim, gint64 i, double *v, void *data)
+{
+  (void)data;
+  memcpy(v, sim->balls.x[i], 3 * sizeof(double));
+  memcpy(v + 3, sim->balls.v[i], 3 * sizeof(double));
+  memcpy(v + 6, sim->balls.w[i], 3 * sizeof(double));
+}
+
+static void
+unpack_motion(HdemSim *sim, gint64 g, double *v, void *data)
+{
+  (void)data;
+  memcpy(sim->balls.x[g], v, 3 * sizeof(double));
+  memcpy(sim->balls.v[g], v + 3, 3 * sizeof(double));
+  memcpy(sim->balls.w[g], v + 6, 3 * sizeof(double));
+}
+
+static void
+pack_load(HdemSim *sim, gint64 g, double *v, void *data)
+{
+  (void)data;
+  memcpy(v, sim->balls.f[g], 3 * sizeof(double));
+  memcpy(v + 3, sim->balls.t[g], 3 * sizeof(double));
+}
+
+static void
+add_load(HdemSim *sim, gint64 i, double *v, void *data)
+{
+  (void)data;
+  for (int k = 0; k < 3; k++) {
+    sim->balls.f[i][k] += v[k];
+    sim->balls.t[i][k] += v[3 + k];
+  }
+}
+
+typedef struct {
+  double *a;
+  int stride;
+} PerBall;
+
+static void
+pack_per_ball(HdemSim *sim, gint64 g, double *v, void *data)
+{
+  (void)sim;
+  const PerBall *p = data;
+  memcpy(v, p->a + g * p->stride, (gsize)p->stride * sizeof(double));
+}
+
+static void
+add_per_ball(HdemSim *sim, gint64 i, double *v, void *data)
+{
+  (void)sim;
+  const PerBall *p = data;
+  for (int c = 0; c < p->stride; c++) p->a[i * p->stride + c] += v[c];
 }
 
 void
 hdem_domain_reverse_add(HdemSim *sim, double *a, int stride)
 {
-  HdemDomain *d = sim->domain;
-  int n = d->size;
-  GByteArray **out = buffers_new(n), **in = buffers_new(n);
-  for (int r = 0; r < n; r++) {
-    gint64 g0 = d->n_owned + d->recv[r], g1 = d->n_owned + d->recv[r + 1];
-    g_byte_array_append(out[r], (const guint8 *)(a + g0 * stride),
-                        (guint)((gsize)(g1 - g0) * (gsize)stride * sizeof(double)));
-  }
-  hdem_mpi_exchange(out, in);
-  for (int r = 0; r < n; r++) {
-    const double *s = (const double *)in[r]->data;
-    for (guint k = 0; k < d->send[r]->len; k++, s += stride) {
-      gint64 i = g_array_index(d->send[r], gint64, k);
-      for (int c = 0; c < stride; c++) a[i * stride + c] += s[c];
-    }
-  }
-  buffers_free(out, n);
-  buffers_free(in, n);
+  PerBall p = {a, stride};
+  ghost_exchange(sim, TRUE, stride, pack_per_ball, add_per_ball, &p);
 }
 
 int
@@ -712,8 +761,8 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
   int rebuilt = need > 0;
   if (rebuilt) {
     if (!rebuild(sim, error)) return -1;
-  } else {
-    forward(sim);
+  } else { /* the ghosts' positions and velocities from their owners */
+    ghost_exchange(sim, FALSE, 9, pack_motion, unpack_motion, NULL);
   }
   if (d->debug && !debug_check(sim, error)) return -1;
   B->n = d->n_owned + d->n_ghost;
@@ -725,10 +774,7 @@ void
 hdem_domain_end_forces(HdemSim *sim, gboolean forces)
 {
   HdemDomain *d = sim->domain;
-  if (forces) {
-    hdem_domain_reverse_add(sim, &sim->balls.f[0][0], 3);
-    hdem_domain_reverse_add(sim, &sim->balls.t[0][0], 3);
-  }
+  if (forces) ghost_exchange(sim, TRUE, 6, pack_load, add_load, NULL);
   sim->balls.n = d->n_owned;
 }
 
@@ -778,9 +824,9 @@ hdem_domain_gather_begin(HdemSim *sim)
     g_byte_array_append(kout[0], (const guint8 *)&g_array_index(Bd->break_hist, double, k * Bd->n_hist),
                         (guint)(Bd->n_hist * sizeof(double)));
   }
-  hdem_mpi_exchange(out, in);
-  hdem_mpi_exchange(bout, bin);
-  hdem_mpi_exchange(kout, kin);
+  hdem_mpi_exchange(out, in, FALSE);
+  hdem_mpi_exchange(bout, bin, FALSE);
+  hdem_mpi_exchange(kout, kin, FALSE);
   if (d->rank == 0) {
     GArray *all = g_array_new(FALSE, FALSE, sizeof(BallRecord));
     for (int r = 0; r < n; r++)

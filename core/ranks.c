@@ -128,14 +128,17 @@ hdem_mpi_reduce(double *v, int n, HdemMpiOp op)
 }
 
 void
-hdem_mpi_exchange(GByteArray **send, GByteArray **recv)
+hdem_mpi_exchange(GByteArray **send, GByteArray **recv, gboolean sized)
 {
 #ifdef HEMPDEM_HAVE_MPI
   if (started && size > 1) {
     int *sc = g_new(int, size), *rc = g_new(int, size), *sd = g_new(int, size),
         *rd = g_new(int, size);
-    for (int r = 0; r < size; r++) sc[r] = (int)send[r]->len;
-    MPI_Alltoall(sc, 1, MPI_INT, rc, 1, MPI_INT, MPI_COMM_WORLD);
+    for (int r = 0; r < size; r++) {
+      sc[r] = (int)send[r]->len;
+      rc[r] = (int)recv[r]->len;
+    }
+    if (!sized) MPI_Alltoall(sc, 1, MPI_INT, rc, 1, MPI_INT, MPI_COMM_WORLD);
     gsize st = 0, rt = 0;
     for (int r = 0; r < size; r++) {
       sd[r] = (int)st, rd[r] = (int)rt;
@@ -152,6 +155,7 @@ hdem_mpi_exchange(GByteArray **send, GByteArray **recv)
     return;
   }
 #endif
+  (void)sized;
   g_byte_array_set_size(recv[0], 0);
   g_byte_array_append(recv[0], send[0]->data, send[0]->len);
 }

@@ -30,5 +30,6 @@ typedef enum { HDEM_MPI_SUM, HDEM_MPI_MAX, HDEM_MPI_MIN } HdemMpiOp;
 /* Replaces v[0..n) on every rank by its sum, maximum or minimum over the ranks. */
 void hdem_mpi_reduce(double *v, int n, HdemMpiOp op);
 /* All-to-all: send[r] goes to rank r; recv[r] receives what rank r sent
- * here (both arrays have one entry per rank). */
-void hdem_mpi_exchange(GByteArray **send, GByteArray **recv);
+ * here (both arrays have one entry per rank). `sized`: every recv[r]
+ * already has the length that arrives (the counts are not exchanged). */
+void hdem_mpi_exchange(GByteArray **send, GByteArray **recv, gboolean sized);
