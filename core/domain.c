@@ -530,7 +530,7 @@ rebuild(HdemSim *sim, GError **error)
   g_clear_pointer(&sim->remap, g_free);
   sim->nb.n0 = d->n_owned; /* the rebuild test looks at the own balls only */
   d->built_id = g_renew(int64_t, d->built_id, MAX(B->n, 1));
-  memcpy(d->built_id, B->id, sizeof(int64_t) * (gsize)B->n);
+  if (B->n > 0) memcpy(d->built_id, B->id, sizeof(int64_t) * (gsize)B->n);
   d->n_built = B->n;
   d->owned_built = d->n_owned;
   d->replicated = FALSE;

@@ -112,16 +112,28 @@ hdem_mpi_all(gboolean ok)
   return ok;
 }
 
+static gint64 traffic_bytes, traffic_calls; /* hdem_mpi_traffic */
+
+void
+hdem_mpi_traffic(gint64 *bytes, gint64 *calls)
+{
+  *bytes = traffic_bytes;
+  *calls = traffic_calls;
+}
+
 void
 hdem_mpi_reduce(double *v, int n, HdemMpiOp op)
 {
 #ifdef HEMPDEM_HAVE_MPI
-  if (started && size > 1 && n > 0)
+  if (started && size > 1 && n > 0) {
+    traffic_bytes += n * (gint64)sizeof(double);
+    traffic_calls++;
     MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE,
                   op == HDEM_MPI_SUM   ? MPI_SUM
                   : op == HDEM_MPI_MAX ? MPI_MAX
                                        : MPI_MIN,
                   MPI_COMM_WORLD);
+  }
 #else
   (void)v, (void)n, (void)op;
 #endif
@@ -144,8 +156,11 @@ hdem_mpi_exchange(GByteArray **send, GByteArray **recv, gboolean sized)
       sd[r] = (int)st, rd[r] = (int)rt;
       st += (gsize)sc[r], rt += (gsize)rc[r];
     }
+    traffic_bytes += (gint64)(st - (gsize)sc[rank]) + (sized ? 0 : size * (gint64)sizeof(int));
+    traffic_calls += sized ? 1 : 2;
     guint8 *sb = g_malloc(MAX(st, 1)), *rb = g_malloc(MAX(rt, 1));
-    for (int r = 0; r < size; r++) memcpy(sb + sd[r], send[r]->data, send[r]->len);
+    for (int r = 0; r < size; r++)
+      if (send[r]->len) memcpy(sb + sd[r], send[r]->data, send[r]->len);
     MPI_Alltoallv(sb, sc, sd, MPI_BYTE, rb, rc, rd, MPI_BYTE, MPI_COMM_WORLD);
     for (int r = 0; r < size; r++) {
       g_byte_array_set_size(recv[r], 0);

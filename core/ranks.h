@@ -27,6 +27,9 @@ gboolean hdem_mpi_all(gboolean ok);
 
 /* Collective operations over all ranks (identity on one rank). */
 typedef enum { HDEM_MPI_SUM, HDEM_MPI_MAX, HDEM_MPI_MIN } HdemMpiOp;
+/* Bytes this rank has sent to others through the two calls below, and
+ * how many collective calls it made (the counts' exchange counts as one). */
+void hdem_mpi_traffic(gint64 *bytes, gint64 *calls);
 /* Replaces v[0..n) on every rank by its sum, maximum or minimum over the ranks. */
 void hdem_mpi_reduce(double *v, int n, HdemMpiOp op);
 /* All-to-all: send[r] goes to rank r; recv[r] receives what rank r sent

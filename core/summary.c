@@ -73,6 +73,15 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   if (sim->domain) { /* written while rank 0 holds every rank's balls (domain.h) */
     hdem_json_key(j, "ranks");
     hdem_json_int(j, hdem_mpi_size());
+    gint64 bytes, calls;
+    hdem_mpi_traffic(&bytes, &calls);
+    hdem_json_key(j, "rank0_communication"); /* what rank 0 sent to the others */
+    hdem_json_begin_object(j);
+    hdem_json_key(j, "bytes_sent");
+    hdem_json_int(j, bytes);
+    hdem_json_key(j, "collective_calls");
+    hdem_json_int(j, calls);
+    hdem_json_end_object(j);
   }
   hdem_json_key(j, "seed");
   hdem_json_int(j, (gint64)sim->seed);
