@@ -588,7 +588,7 @@ unique_on_root(HdemDomain *d, GByteArray **out, gint64 *count)
     concat(all, in, d->size);
     gsize n = all->len / sizeof(int64_t);
     int64_t *key = (int64_t *)all->data;
-    qsort(key, n, sizeof *key, compare_i64);
+    if (n > 1) qsort(key, n, sizeof *key, compare_i64);
     for (gsize k = 1; k < n && ok; k++) ok = key[k - 1] != key[k];
     *count = (gint64)n;
     g_byte_array_unref(all);
@@ -844,7 +844,7 @@ hdem_domain_gather_begin(HdemSim *sim)
     GByteArray *breaks = g_byte_array_new(); /* in order of time, as on one rank */
     concat(breaks, kin, n);
     gsize nb = breaks->len / (nbh * sizeof(double));
-    qsort(breaks->data, nb, nbh * sizeof(double), compare_break);
+    if (nb > 1) qsort(breaks->data, nb, nbh * sizeof(double), compare_break);
     for (gsize k = 0; k < nb; k++) {
       const double *v = (const double *)breaks->data + k * nbh;
       HdemBondBreak br = {v[0], (int64_t)v[1], (int64_t)v[2], (int32_t)v[3], (int32_t)v[4]};
