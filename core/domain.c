@@ -15,7 +15,7 @@ struct HdemDomain {
   int rank, size;
   int axis;          /* the slabs are cut along x (0), y (1) or z (2) */
   double *cut;       /* size + 1: rank r owns [cut[r], cut[r+1]) along the axis (m) */
-  double width;      /* ghost layer beyond a slab: the largest interaction range (m) */
+  double width;      /* ghost layer beyond a slab: the longest reach of a contact or bond (m) */
   gint64 n_owned;    /* balls this rank owns (sim->balls.n outside the force phase) */
   gint64 n_ghost;    /* ghosts after them, from rank 0 first */
   gint64 n_total;    /* balls over all ranks */
@@ -117,7 +117,6 @@ hdem_domain_start(HdemSim *sim, GError **error)
     return FALSE;
   }
   const char *why = sim->clumps.n > 0         ? "clumps"
-                    : sim->growths->len > 0   ? "porosity fills that grow (expand_time)"
                     : sim->outlets->len > 0   ? "outlets"
                     : !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
                         ? "checkpoints"
@@ -222,10 +221,17 @@ cut_slabs(HdemSim *sim)
     d->cut[r] = span > 0 ? lo + span * (bin + frac) / BINS : lo;
   }
   g_free(hist);
-  double rmax = 0.0;
-  for (gint64 i = 0; i < B->n; i++) rmax = MAX(rmax, B->radius[i]);
-  hdem_mpi_reduce(&rmax, 1, HDEM_MPI_MAX);
-  d->width = 2.0 * rmax + sim->nb.skin;
+  /* the reach of a contact (two of the largest balls), or of the longest bond */
+  double reach = 0.0;
+  for (gint64 i = 0; i < B->n; i++) reach = MAX(reach, 2.0 * B->radius[i]);
+  const HdemBonds *Bd = &sim->bonds;
+  for (gint64 k = 0; k < Bd->n; k++) {
+    const double *a = B->x[Bd->i[k]], *b = B->x[Bd->j[k]];
+    reach = MAX(reach, sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                            (a[2] - b[2]) * (a[2] - b[2])));
+  }
+  hdem_mpi_reduce(&reach, 1, HDEM_MPI_MAX);
+  d->width = reach + sim->nb.skin; /* a ball moves at most skin / 2 between rebuilds */
 }
 
 /* ---------------- records ---------------- */
@@ -686,22 +692,23 @@ ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn 
   buffers_free(in, n);
 }
 
+/* Position, velocity, spin; and radius and mass while balls grow. */
 static void
 pack_motion(HdemSim *sim, gint64 i, double *v, void *data)
 {
-  (void)data;
   memcpy(v, sim->balls.x[i], 3 * sizeof(double));
   memcpy(v + 3, sim->balls.v[i], 3 * sizeof(double));
   memcpy(v + 6, sim->balls.w[i], 3 * sizeof(double));
+  if (data) v[9] = sim->balls.radius[i], v[10] = sim->balls.mass[i];
 }
 
 static void
 unpack_motion(HdemSim *sim, gint64 g, double *v, void *data)
 {
-  (void)data;
   memcpy(sim->balls.x[g], v, 3 * sizeof(double));
   memcpy(sim->balls.v[g], v + 3, 3 * sizeof(double));
   memcpy(sim->balls.w[g], v + 6, 3 * sizeof(double));
+  if (data) sim->balls.radius[g] = v[9], sim->balls.mass[g] = v[10];
 }
 
 static void
@@ -762,7 +769,9 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
   if (rebuilt) {
     if (!rebuild(sim, error)) return -1;
   } else { /* the ghosts' positions and velocities from their owners */
-    ghost_exchange(sim, FALSE, 9, pack_motion, unpack_motion, NULL);
+    gboolean growing = sim->growths->len > 0; /* the same on every rank */
+    ghost_exchange(sim, FALSE, growing ? 11 : 9, pack_motion, unpack_motion,
+                   growing ? sim : NULL);
   }
   if (d->debug && !debug_check(sim, error)) return -1;
   B->n = d->n_owned + d->n_ghost;
@@ -880,4 +889,10 @@ hdem_domain_gather_end(HdemSim *sim)
   sim->balls = d->saved_balls;
   sim->bonds = d->saved_bonds;
   d->gathered = FALSE;
+}
+
+gboolean
+hdem_domain_gathered(const HdemDomain *d)
+{
+  return d->gathered;
 }

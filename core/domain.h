@@ -17,9 +17,8 @@
  * counts, wall loads) are reduced over the ranks, so every rank holds the
  * global values; rank 0 gathers the balls for the output.
  *
- * Not supported yet (the run stops with an error at setup): clumps, porosity
- * fills that grow, outlets, checkpoints, and machines that add balls during
- * the run. */
+ * Not supported yet (the run stops with an error at setup): clumps,
+ * outlets, checkpoints, and machines that add balls during the run. */
 #pragma once
 
 #include <glib.h>
@@ -62,3 +61,5 @@ gint64 hdem_domain_removing(HdemDomain *d, gint64 count);
  * hdem_domain_gather_end on every rank. */
 void hdem_domain_gather_begin(HdemSim *sim);
 void hdem_domain_gather_end(HdemSim *sim);
+/* TRUE on rank 0 between the two. */
+gboolean hdem_domain_gathered(const HdemDomain *d);

@@ -555,12 +555,24 @@ bonds_broken(HdemSim *sim)
 }
 
 static int64_t
-fragment_count(HdemSim *sim)
+fragments_here(HdemSim *sim)
 {
   gint64 *frag = g_new(gint64, MAX(sim->balls.n, 1));
   gint64 n = hdem_bonds_fragments(&sim->bonds, sim->balls.n, sim->balls.cluster, frag);
   g_free(frag);
   return n;
+}
+
+/* Over ranks the bonds' connectivity is whole on rank 0 once it gathered
+ * every rank's balls and bonds (while it writes, it has them already). */
+static int64_t
+fragment_count(HdemSim *sim)
+{
+  if (!sim->domain || hdem_domain_gathered(sim->domain)) return fragments_here(sim);
+  hdem_domain_gather_begin(sim);
+  double n = hdem_domain_gathered(sim->domain) ? (double)fragments_here(sim) : 0.0;
+  hdem_domain_gather_end(sim);
+  return (int64_t)hdem_domain_sum(sim, n);
 }
 
 static int

@@ -132,8 +132,7 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
       *out = (double)sim->host->bonds_broken(sim);
       break;
     case Q_FRAGMENTS:
-      /* fragments over ranks would need the bonds' global connectivity: not yet */
-      *out = sim->domain ? NAN : (double)sim->host->fragment_count(sim);
+      *out = (double)sim->host->fragment_count(sim);
       break;
     case Q_CLUMPS:
       *out = (double)sim->host->clump_count(sim);

@@ -343,6 +343,7 @@ static const HdemMachineClass compression_platen_class = {
     .end_of_step = compression_platen_end_of_step,
     .finished = compression_platen_finished,
     .summarize = compression_platen_summarize,
+    .flags = HDEM_MACHINE_DECOMPOSABLE, /* its hooks read only the indenter's load and counts */
     .destroy = compression_platen_destroy,
     .save = compression_platen_save,
     .restore = compression_platen_restore,

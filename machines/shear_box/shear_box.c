@@ -626,6 +626,7 @@ static const HdemMachineClass box_class = {
     .end_of_step = box_end_of_step,
     .finished = box_finished,
     .summarize = box_summarize,
+    .flags = HDEM_MACHINE_DECOMPOSABLE, /* its hooks read only wall loads and global counts */
     .analyze = box_analyze,
     .destroy = box_destroy,
     .save = box_save,
