@@ -20,7 +20,8 @@ import unittest
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 import test_mpi  # noqa: E402  (mpirun, its environment, the sanitizer's settings)
 
 # A bed of 744 balls in two interleaved lattices, overlapping slightly, pressed and
@@ -244,6 +245,28 @@ class Domain(unittest.TestCase):
         z1, z2 = s1[-1]["position"][:, 2].mean(), s2[-1]["position"][:, 2].mean()
         self.assertLess(abs(z2 / z1 - 1), 0.01)  # measured 0.03 %
         self.assertLess(abs(h2["contacts"][-1] / h1["contacts"][-1] - 1), 0.1)  # 4 %
+
+    def test_shear_box_fill_on_two_ranks(self):
+        """The direct shear box (a machine that moves walls by a servo on the wall loads)
+        with its porosity fill growing: equal to round-off through the growth, and the
+        stages change at the same steps."""
+        with open(os.path.join(HERE, "configs", "checkpoint", "shear.yaml")) as f:
+            cfg = f.read().replace(", checkpoint_every: 3000", "").replace(
+                "solver: {damping", "solver: {timestep: 1e-6 s, damping").replace(
+                "duration: 12 ms", "duration: 11 ms")
+        path = self.write("shear_box.yaml", cfg)
+        one, two = os.path.join(self.tmp, "box1"), os.path.join(self.tmp, "box2")
+        for out, ranks in ((one, 0), (two, 2)):  # both end before shearing, as intended
+            r = test_mpi.run([path, "--out", out], mpi=ranks, env={"OMP_NUM_THREADS": "1"})
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("before shearing", r.stderr)
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        self.assertTrue(np.array_equal(h1["stage"], h2["stage"]))
+        self.assertEqual(h2["stage"][-1], 2)  # fill -> settle -> consolidate
+        # the first 1500 steps of the growing fill (measured 3e-15); the collisions of
+        # the expansion amplify round-off 10x per 100 steps after that
+        scale = np.abs(h1["ek"]).max()
+        self.assertLess(np.abs(h1["ek"][:31] - h2["ek"][:31]).max(), 1e-12 * scale)
 
     def test_refused_with_a_reason(self):
         tensile = self.write("tensile.yaml", test_mpi.FIBRE)
