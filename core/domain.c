@@ -39,7 +39,7 @@ struct HdemDomain {
  * evaluation computes them). Ghosts are sent the same record. */
 typedef struct {
   int64_t id, cluster;
-  double x[3], v[3], w[3]; /* m, m/s, rad/s */
+  double x[3], v[3], w[3];      /* m, m/s, rad/s */
   double radius, mass, inertia; /* m, kg, kg m^2 */
   int32_t material, pclass;
   uint32_t flags;
@@ -116,8 +116,8 @@ hdem_domain_start(HdemSim *sim, GError **error)
                 sim->config_path, mc->name, hdem_mpi_size());
     return FALSE;
   }
-  const char *why = sim->clumps.n > 0         ? "clumps"
-                    : sim->outlets->len > 0   ? "outlets"
+  const char *why = sim->clumps.n > 0       ? "clumps"
+                    : sim->outlets->len > 0 ? "outlets"
                     : !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
                         ? "checkpoints"
                         : NULL;
@@ -239,8 +239,9 @@ cut_slabs(HdemSim *sim)
 static void
 pack_ball(GByteArray *out, const HdemBalls *B, gint64 i)
 {
-  BallRecord r = {B->id[i], B->cluster[i], {0}, {0}, {0}, B->radius[i], B->mass[i],
-                  B->inertia[i], B->material[i], B->pclass[i], B->flags[i], 0};
+  BallRecord r = {
+      B->id[i],      B->cluster[i],  {0},          {0},         {0}, B->radius[i], B->mass[i],
+      B->inertia[i], B->material[i], B->pclass[i], B->flags[i], 0};
   memcpy(r.x, B->x[i], sizeof r.x);
   memcpy(r.v, B->v[i], sizeof r.v);
   memcpy(r.w, B->w[i], sizeof r.w);
@@ -388,8 +389,8 @@ add_bonds(HdemSim *sim, const GByteArray *in, GError **error)
     gint64 i = local_index(sim, h.a), j = local_index(sim, h.b);
     if (i < 0 || j < 0) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                  "domain decomposition: the bond of balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT
-                  " is longer than the ghost layer (%g m) of rank %d",
+                  "domain decomposition: the bond of balls %" G_GINT64_FORMAT
+                  " and %" G_GINT64_FORMAT " is longer than the ghost layer (%g m) of rank %d",
                   (gint64)h.a, (gint64)h.b, sim->domain->width, sim->domain->rank);
       return FALSE;
     }
@@ -450,8 +451,7 @@ rebuild(HdemSim *sim, GError **error)
   int n = d->size;
   cut_slabs(sim);
   int *dest = destinations(sim);
-  Outgoing o = {buffers_new(n), buffers_new(n), buffers_new(n), buffers_new(n),
-                g_byte_array_new()};
+  Outgoing o = {buffers_new(n), buffers_new(n), buffers_new(n), buffers_new(n), g_byte_array_new()};
   pack_outgoing(sim, dest, &o);
   g_free(dest);
   GByteArray **in_balls = buffers_new(n), **in_pairs = buffers_new(n), **in_walls = buffers_new(n),
@@ -470,7 +470,8 @@ rebuild(HdemSim *sim, GError **error)
       memcpy(&rec, in_balls[r]->data + off, sizeof rec);
       unpack_ball(B, hdem_balls_insert(B, rec.id), &rec);
     }
-  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) g_free(hdem_sim_sort_balls(sim));
+  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0)
+    g_free(hdem_sim_sort_balls(sim));
   d->n_owned = B->n;
   gint64 moved = 0; /* balls that arrived here */
   for (int r = 0; r < n; r++) moved += (gint64)(in_balls[r]->len / sizeof(BallRecord));
@@ -504,9 +505,10 @@ rebuild(HdemSim *sim, GError **error)
   gboolean ok = add_bonds(sim, o.kept_bonds, error) && add_bonds(sim, arrived, error);
   g_byte_array_unref(arrived);
   if (!hdem_mpi_all(ok) && ok) { /* another rank failed: all stop */
-    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                "domain decomposition: another rank failed in the rebuild at step %" G_GINT64_FORMAT,
-                sim->step);
+    g_set_error(
+        error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+        "domain decomposition: another rank failed in the rebuild at step %" G_GINT64_FORMAT,
+        sim->step);
     ok = FALSE;
   }
 
@@ -660,8 +662,7 @@ debug_check(HdemSim *sim, GError **error)
 typedef void (*GhostFn)(HdemSim *sim, gint64 i, double *v, void *data);
 
 static void
-ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn unpack,
-               void *data)
+ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn unpack, void *data)
 {
   HdemDomain *d = sim->domain;
   int n = d->size;
@@ -770,8 +771,7 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
     if (!rebuild(sim, error)) return -1;
   } else { /* the ghosts' positions and velocities from their owners */
     gboolean growing = sim->growths->len > 0; /* the same on every rank */
-    ghost_exchange(sim, FALSE, growing ? 11 : 9, pack_motion, unpack_motion,
-                   growing ? sim : NULL);
+    ghost_exchange(sim, FALSE, growing ? 11 : 9, pack_motion, unpack_motion, growing ? sim : NULL);
   }
   if (d->debug && !debug_check(sim, error)) return -1;
   B->n = d->n_owned + d->n_ghost;
@@ -830,7 +830,8 @@ hdem_domain_gather_begin(HdemSim *sim)
     const HdemBondBreak *br = &g_array_index(Bd->breaks, HdemBondBreak, k);
     double v[5] = {br->time, (double)br->id_i, (double)br->id_j, br->type, br->mode};
     g_byte_array_append(kout[0], (const guint8 *)v, sizeof v);
-    g_byte_array_append(kout[0], (const guint8 *)&g_array_index(Bd->break_hist, double, k * Bd->n_hist),
+    g_byte_array_append(kout[0],
+                        (const guint8 *)&g_array_index(Bd->break_hist, double, k * Bd->n_hist),
                         (guint)(Bd->n_hist * sizeof(double)));
   }
   hdem_mpi_exchange(out, in, FALSE);
@@ -865,8 +866,8 @@ hdem_domain_gather_begin(HdemSim *sim)
       for (gsize off = 0; off + brec <= bin[r]->len; off += brec) {
         BondHead h;
         memcpy(&h, bin[r]->data + off, sizeof h);
-        gint64 k = hdem_bonds_add(Bd, hdem_balls_index(B, h.a), hdem_balls_index(B, h.b),
-                                  (gint16)h.type);
+        gint64 k =
+            hdem_bonds_add(Bd, hdem_balls_index(B, h.a), hdem_balls_index(B, h.b), (gint16)h.type);
         memcpy(Bd->hist + (gsize)k * Bd->n_hist, bin[r]->data + off + sizeof h,
                Bd->n_hist * sizeof(double));
       }

@@ -725,7 +725,7 @@ wall_loads(HdemSim *sim)
 static void
 reduce_sums(ForceSums *s)
 {
-  double v[8] = {s->energy,         s->bond_energy,         s->dissipation,     s->bond_released,
+  double v[8] = {s->energy,           s->bond_energy,           s->dissipation,  s->bond_released,
                  (double)s->contacts, (double)s->pair_contacts, (double)s->over, 0.0};
   hdem_mpi_reduce(v, 7, HDEM_MPI_SUM);
   s->energy = v[0], s->bond_energy = v[1], s->dissipation = v[2], s->bond_released = v[3];

@@ -247,7 +247,8 @@ wall_rows(const BuildCtx *c, gint64 lo, gint64 hi, GArray *lens, GArray *partner
   GArray *scratch = g_array_new(FALSE, FALSE, sizeof(int32_t));
   for (gint64 i = lo; i < hi; i++) {
     guint before = partners->len;
-    if (i < c->nb->ghosts_from) hdem_walls_candidates(c->w, b->x[i], b->radius[i], c->skin, partners, scratch);
+    if (i < c->nb->ghosts_from)
+      hdem_walls_candidates(c->w, b->x[i], b->radius[i], c->skin, partners, scratch);
     gint64 len = partners->len - before;
     g_array_append_val(lens, len);
   }

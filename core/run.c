@@ -661,9 +661,8 @@ run_decomposed(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSwe
   hdem_experiment_decompose(TRUE);
   char *error = NULL;
   HdemSim *sim = NULL;
-  const char *status =
-      run_member(&quiet, reg, mem, dir, rank == 0 && !opt->quiet && isatty(STDERR_FILENO), &error,
-                 &sim);
+  const char *status = run_member(&quiet, reg, mem, dir,
+                                  rank == 0 && !opt->quiet && isatty(STDERR_FILENO), &error, &sim);
   hdem_experiment_decompose(FALSE);
   gboolean ok = strcmp(status, "completed") == 0;
   g_free(error);

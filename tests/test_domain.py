@@ -11,10 +11,8 @@ without MPI in the build)."""
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 
 import h5py
@@ -27,14 +25,17 @@ import test_mpi  # noqa: E402  (mpirun, its environment, the sanitizer's setting
 # A bed of 744 balls in two interleaved lattices, overlapping slightly, pressed and
 # sheared by a lid moving at 2 m/s along x, the axis the ranks' slabs are cut along:
 # the top layers are dragged across the cuts (balls migrate with touching contacts).
-SHEAR = """hempdem: 1
-name: shear
+# grains in a steel box (the steel's friction as a parameter)
+GRAIN = """hempdem: 1
 materials:
-  grain: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}
-  steel: {kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.8}
+  grain: {{density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}}
+  steel: {{kn: 5e4 N/m, ks: 5e4 N/m, friction: {}}}
 contacts:
-  - {between: [grain, grain], model: linear}
-  - {between: [grain, steel], model: linear}
+  - {{between: [grain, grain], model: linear}}
+  - {{between: [grain, steel], model: linear}}
+"""
+
+SHEAR = GRAIN.format(0.8) + """name: shear
 solver: {timestep: 8e-7 s, damping: {local: 0.1}, gravity: [0, 0, -9.81 m/s^2], duration: 2 ms}
 machine:
   plugin: scene
@@ -59,15 +60,8 @@ output: {history_every: 50, snapshot_every: 0.5 ms}
 """
 
 
-POUR = """hempdem: 1
-name: pour
+POUR = GRAIN.format(0.3) + """name: pour
 seed: 1
-materials:
-  grain: {density: 1480 kg/m^3, kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.5}
-  steel: {kn: 5e4 N/m, ks: 5e4 N/m, friction: 0.3}
-contacts:
-  - {between: [grain, grain], model: linear}
-  - {between: [grain, steel], model: linear}
 solver: {timestep: 4e-6 s, damping: {local: 0.3}, gravity: [0, 0, -9.81 m/s^2], duration: 0.2 s}
 machine:
   plugin: scene
@@ -150,20 +144,7 @@ def histories(path):
         return {k: f["histories"][k][()][:, 1] for k in f["histories"]}
 
 
-class Domain(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.mkdtemp(prefix="hempdem-domain-")
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def write(self, name, text):
-        path = os.path.join(self.tmp, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
+class Domain(test_mpi.TmpDirCase):
 
     def run_ranks(self, cfg, out, ranks, debug=True):
         env = {"HEMPDEM_DEBUG_DOMAIN": "1", "OMP_NUM_THREADS": "1"} if debug else {}

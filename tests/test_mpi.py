@@ -92,7 +92,9 @@ def member_arrays(path):
     return out
 
 
-class MpiSweep(unittest.TestCase):
+class TmpDirCase(unittest.TestCase):
+    """Tests writing their experiments into one temporary directory."""
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="hempdem-mpi-")
@@ -107,6 +109,8 @@ class MpiSweep(unittest.TestCase):
             f.write(text)
         return path
 
+
+class MpiSweep(TmpDirCase):
     def test_two_ranks_equal_serial(self):
         cfg = self.write("pour.yaml", POUR)
         a, b = os.path.join(self.tmp, "serial"), os.path.join(self.tmp, "mpi")

@@ -64,9 +64,9 @@ typedef struct {
   double radius;     /* m (the smallest when radius_max is given) */
   double radius_max; /* m, NAN = all equal */
   int32_t material;
-  double velocity[3];   /* m/s */
-  double expand_time;   /* s: porosity fills grow to full size over this time */
-  int64_t max_attempts; /* per ball */
+  double velocity[3];         /* m/s */
+  double expand_time;         /* s: porosity fills grow to full size over this time */
+  int64_t max_attempts;       /* per ball */
   const char *particle_class; /* label, NULL = none */
 } FillSpec;
 
@@ -91,7 +91,6 @@ static const HdemParam fill_table[] = {
     {"particle_class", HDEM_PARAM_STRING, F(particle_class), NULL, HDEM_OPTIONAL, 0, 0, 0,
      "particle class label, recorded when they leave through an outlet"},
     {NULL}};
-
 
 typedef struct {
   int template_type; /* 0 fibre, 1 core_block, 2 stem, 3 spheres */
@@ -181,12 +180,10 @@ typedef struct {
   int done;
 } Release;
 
-
 typedef struct {
   Release *release;
   size_t n_release;
 } Scene;
-
 
 static int
 scene_balls(HdemSim *sim, const HdemNode *list)

@@ -280,7 +280,7 @@ typedef struct HdemMachineClass {
 
 /* HdemMachineClass.flags (ABI 1.2) */
 enum {
-  HDEM_MACHINE_STATELESS = 1u << 0,   /* nothing to save: a checkpoint needs no hooks */
+  HDEM_MACHINE_STATELESS = 1u << 0, /* nothing to save: a checkpoint needs no hooks */
   /* its hooks work on one rank's share of the balls (a domain decomposition,
    * `mpirun -n N hempdem run`): after create they use only host functions that
    * answer for all ranks (energies, counts, wall loads, the time), never
