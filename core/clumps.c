@@ -81,6 +81,37 @@ hdem_clumps_remove(HdemClumps *c, gint64 k, HdemBalls *balls)
 }
 
 void
+hdem_clumps_keep(HdemClumps *c, const gboolean *keep, gint64 *map)
+{
+  gint64 m = 0;
+  GArray *member = g_array_new(FALSE, FALSE, sizeof(int64_t));
+  for (gint64 k = 0; k < c->n; k++) {
+    map[k] = keep[k] ? m : -1;
+    if (!keep[k]) continue;
+    g_array_append_vals(member, &g_array_index(c->member, int64_t, c->start[k]),
+                        (guint)(c->start[k + 1] - c->start[k]));
+    if (m != k) {
+      memcpy(c->x[m], c->x[k], sizeof c->x[k]);
+      memcpy(c->v[m], c->v[k], sizeof c->v[k]);
+      memcpy(c->L[m], c->L[k], sizeof c->L[k]);
+      memcpy(c->w[m], c->w[k], sizeof c->w[k]);
+      memcpy(c->q[m], c->q[k], sizeof c->q[k]);
+      memcpy(c->I[m], c->I[k], sizeof c->I[k]);
+      memcpy(c->f[m], c->f[k], sizeof c->f[k]);
+      memcpy(c->t[m], c->t[k], sizeof c->t[k]);
+      c->mass[m] = c->mass[k];
+      c->cluster[m] = c->cluster[k];
+      c->released[m] = c->released[k];
+    }
+    m++;
+    c->start[m] = member->len;
+  }
+  g_array_free(c->member, TRUE);
+  c->member = member;
+  c->n = m;
+}
+
+void
 hdem_clumps_update_spin(HdemClumps *c, gint64 k)
 {
   const double *q = c->q[k];

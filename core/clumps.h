@@ -43,6 +43,9 @@ void hdem_clumps_add_member(HdemClumps *c, gint64 clump, int64_t ball_id);
  * `balls` (swept at the end of the step) and the clump is inert from then
  * on (released, as a dissolved clump is). */
 void hdem_clumps_remove(HdemClumps *c, gint64 k, HdemBalls *balls);
+/* Keeps the clumps with keep[k] (in order, with their members); map[k] is
+ * clump k's new index or -1. */
+void hdem_clumps_keep(HdemClumps *c, const gboolean *keep, gint64 *map);
 /* w = R I^-1 R^T L for clump k. */
 void hdem_clumps_update_spin(HdemClumps *c, gint64 k);
 

@@ -29,6 +29,9 @@ struct HdemDomain {
   gboolean debug;      /* HEMPDEM_DEBUG_DOMAIN: check the global counts every step */
   gint64 checked;      /* balls over all ranks at the last check, -1 before the first */
   gint64 removed;      /* own balls removed since the last check */
+  GArray *clump_id;    /* int64_t per own clump: its index when the experiment was built */
+  gint64 clumps_total; /* clumps over all ranks when rank 0 gathered */
+  gint64 installed0;   /* bonds installed before the first cut (each rank counts its own since) */
   /* what rank 0 set aside while the gathered balls are in the store */
   HdemBalls saved_balls;
   HdemBonds saved_bonds;
@@ -40,7 +43,8 @@ struct HdemDomain {
 typedef struct {
   int64_t id, cluster;
   double x[3], v[3], w[3];      /* m, m/s, rad/s */
-  double radius, mass, inertia; /* m, kg, kg m^2 */
+  double radius, mass, inertia; /* m, kg, kg m^2; a ghost member's mass is its clump's */
+  double rel[3];                /* clump member: centre in the clump's body frame (m) */
   int32_t material, pclass;
   uint32_t flags;
   int32_t pad;
@@ -51,6 +55,13 @@ typedef struct {
 typedef struct {
   int64_t a, b; /* ball ids, or ball id and primitive index */
 } PairHead;
+
+/* A clump (its member ids follow). */
+typedef struct {
+  int64_t id, cluster, members; /* index at build, cluster after release, member count */
+  double x[3], v[3], L[3], w[3], q[4], I[3], mass; /* clumps.h */
+  int64_t released;
+} ClumpRecord;
 
 typedef struct {
   int64_t a, b;   /* ball ids: the bond's i and j */
@@ -116,8 +127,7 @@ hdem_domain_start(HdemSim *sim, GError **error)
                 sim->config_path, mc->name, hdem_mpi_size());
     return FALSE;
   }
-  const char *why = sim->clumps.n > 0       ? "clumps"
-                    : sim->outlets->len > 0 ? "outlets"
+  const char *why = sim->outlets->len > 0 ? "outlets"
                     : !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
                         ? "checkpoints"
                         : NULL;
@@ -138,6 +148,8 @@ hdem_domain_start(HdemSim *sim, GError **error)
   d->ghost = g_hash_table_new(g_direct_hash, g_direct_equal);
   d->replicated = TRUE;
   d->axis = -1;
+  d->clump_id = g_array_new(FALSE, FALSE, sizeof(int64_t));
+  for (int64_t c = 0; c < sim->clumps.n; c++) g_array_append_val(d->clump_id, c);
   d->n_owned = sim->balls.n;
   d->debug = g_getenv("HEMPDEM_DEBUG_DOMAIN") != NULL;
   d->checked = -1;
@@ -155,6 +167,7 @@ hdem_domain_free(HdemDomain *d)
   g_free(d->cut);
   g_hash_table_destroy(d->ghost);
   g_free(d->built_id);
+  g_array_free(d->clump_id, TRUE);
   g_free(d);
 }
 
@@ -236,12 +249,27 @@ cut_slabs(HdemSim *sim)
 
 /* ---------------- records ---------------- */
 
+/* A ghost member of a clump shows the clump's mass, which the contact
+ * models see (forces.c pack_rows). */
 static void
-pack_ball(GByteArray *out, const HdemBalls *B, gint64 i)
+pack_ball(GByteArray *out, const HdemSim *sim, gint64 i, gboolean ghost)
 {
-  BallRecord r = {
-      B->id[i],      B->cluster[i],  {0},          {0},         {0}, B->radius[i], B->mass[i],
-      B->inertia[i], B->material[i], B->pclass[i], B->flags[i], 0};
+  const HdemBalls *B = &sim->balls;
+  gint64 c = B->clump[i];
+  BallRecord r = {B->id[i],
+                  B->cluster[i],
+                  {0},
+                  {0},
+                  {0},
+                  B->radius[i],
+                  ghost && c >= 0 ? sim->clumps.mass[c] : B->mass[i],
+                  B->inertia[i],
+                  {0},
+                  B->material[i],
+                  B->pclass[i],
+                  B->flags[i],
+                  0};
+  memcpy(r.rel, B->rel[i], sizeof r.rel);
   memcpy(r.x, B->x[i], sizeof r.x);
   memcpy(r.v, B->v[i], sizeof r.v);
   memcpy(r.w, B->w[i], sizeof r.w);
@@ -256,7 +284,8 @@ unpack_ball(HdemBalls *B, gint64 i, const BallRecord *r)
   memcpy(B->x[i], r->x, sizeof r->x);
   memcpy(B->v[i], r->v, sizeof r->v);
   memcpy(B->w[i], r->w, sizeof r->w);
-  for (int k = 0; k < 3; k++) B->f[i][k] = B->t[i][k] = B->rel[i][k] = 0.0;
+  for (int k = 0; k < 3; k++) B->f[i][k] = B->t[i][k] = 0.0;
+  memcpy(B->rel[i], r->rel, sizeof r->rel);
   B->radius[i] = r->radius;
   B->mass[i] = r->mass;
   B->inertia[i] = r->inertia;
@@ -287,18 +316,85 @@ typedef struct {
   GByteArray *kept_bonds;
 } Outgoing;
 
-/* Rank of each own ball after the cut (-1 for the ones that stay). */
+/* Rank of each own ball after the cut (-1 for the ones that stay); the
+ * members of a clump go where its centre of mass goes. */
 static int *
-destinations(HdemSim *sim)
+destinations(HdemSim *sim, int **clump_dest)
 {
   HdemDomain *d = sim->domain;
   const HdemBalls *B = &sim->balls;
+  const HdemClumps *C = &sim->clumps;
+  int *cd = g_new(int, MAX(C->n, 1));
+  for (gint64 c = 0; c < C->n; c++) {
+    int r = owner_of(d, C->x[c][d->axis]);
+    cd[c] = C->released[c] || r == d->rank ? -1 : r; /* a released clump is inert: it stays */
+  }
   int *dest = g_new(int, MAX(B->n, 1));
   for (gint64 i = 0; i < B->n; i++) {
     int r = owner_of(d, B->x[i][d->axis]);
-    dest[i] = r == d->rank ? -1 : r;
+    gint64 c = B->clump[i];
+    dest[i] = c >= 0 && !C->released[c] ? cd[c] : r == d->rank ? -1 : r;
   }
+  *clump_dest = cd;
   return dest;
+}
+
+/* The clumps that leave: sent (after the first cut) and dropped here. */
+static void
+pack_clumps(HdemSim *sim, const int *cd, GByteArray **out)
+{
+  HdemDomain *d = sim->domain;
+  HdemClumps *C = &sim->clumps;
+  gboolean *keep = g_new(gboolean, MAX(C->n, 1));
+  for (gint64 c = 0; c < C->n; c++) {
+    keep[c] = cd[c] < 0;
+    if (keep[c] || d->replicated) continue;
+    ClumpRecord r = {g_array_index(d->clump_id, int64_t, c), C->cluster[c],
+                     C->start[c + 1] - C->start[c]};
+    memcpy(r.x, C->x[c], sizeof r.x), memcpy(r.v, C->v[c], sizeof r.v);
+    memcpy(r.L, C->L[c], sizeof r.L), memcpy(r.w, C->w[c], sizeof r.w);
+    memcpy(r.q, C->q[c], sizeof r.q), memcpy(r.I, C->I[c], sizeof r.I);
+    r.mass = C->mass[c];
+    g_byte_array_append(out[cd[c]], (const guint8 *)&r, sizeof r);
+    g_byte_array_append(out[cd[c]], (const guint8 *)&g_array_index(C->member, int64_t, C->start[c]),
+                        (guint)(r.members * (gint64)sizeof(int64_t)));
+  }
+  gint64 *map = g_new(gint64, MAX(C->n, 1));
+  hdem_clumps_keep(C, keep, map);
+  gint64 m = 0;
+  for (guint c = 0; c < d->clump_id->len; c++)
+    if (map[c] >= 0)
+      g_array_index(d->clump_id, int64_t, m++) = g_array_index(d->clump_id, int64_t, c);
+  g_array_set_size(d->clump_id, (guint)m);
+  HdemBalls *B = &sim->balls; /* members of the clumps that left are doomed already */
+  for (gint64 i = 0; i < B->n; i++)
+    if (B->clump[i] >= 0) B->clump[i] = map[B->clump[i]];
+  g_free(map);
+  g_free(keep);
+}
+
+/* The clumps that arrived, linked to their members (arrived already). */
+static void
+add_clumps(HdemSim *sim, GByteArray **in)
+{
+  HdemDomain *d = sim->domain;
+  HdemClumps *C = &sim->clumps;
+  for (int r = 0; r < d->size; r++)
+    for (gsize off = 0; off + sizeof(ClumpRecord) <= in[r]->len;) {
+      ClumpRecord rec;
+      memcpy(&rec, in[r]->data + off, sizeof rec);
+      const int64_t *ids = (const int64_t *)(in[r]->data + off + sizeof rec);
+      off += sizeof rec + (gsize)rec.members * sizeof(int64_t);
+      gint64 c = hdem_clumps_add(C, rec.x, rec.q, rec.I, rec.mass, rec.cluster);
+      memcpy(C->v[c], rec.v, sizeof rec.v), memcpy(C->L[c], rec.L, sizeof rec.L);
+      memcpy(C->w[c], rec.w, sizeof rec.w);
+      g_array_append_val(d->clump_id, rec.id);
+      for (int64_t k = 0; k < rec.members; k++) {
+        hdem_clumps_add_member(C, c, ids[k]);
+        gint64 i = hdem_balls_index(&sim->balls, ids[k]);
+        if (i >= 0) sim->balls.clump[i] = c;
+      }
+    }
 }
 
 /* The rank a ball leaves for (by id), -1 if it stays or is not ours. */
@@ -316,7 +412,7 @@ pack_outgoing(HdemSim *sim, const int *dest, Outgoing *o)
   HdemBalls *B = &sim->balls;
   for (gint64 i = 0; i < B->n; i++)
     if (dest[i] >= 0) {
-      if (!d->replicated) pack_ball(o->balls[dest[i]], B, i);
+      if (!d->replicated) pack_ball(o->balls[dest[i]], sim, i, FALSE);
       hdem_balls_doom(B, i);
     }
   if (!d->replicated) {
@@ -340,13 +436,10 @@ pack_outgoing(HdemSim *sim, const int *dest, Outgoing *o)
   HdemBonds *Bd = &sim->bonds;
   for (gint64 k = 0; k < Bd->n; k++) {
     BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], Bd->status[k]};
-    gint64 lo = MIN(h.a, h.b);
-    gint64 li = hdem_balls_index(B, lo);
-    GByteArray *out;
-    if (li < 0) /* before the first cut: a bond of balls another rank owns */
-      continue;
-    if (dest[li] >= 0 && d->replicated) continue; /* its owner holds it too */
-    out = dest[li] >= 0 ? o->bonds[dest[li]] : o->kept_bonds;
+    gint64 li = hdem_balls_index(B, MIN(h.a, h.b)); /* an own ball: its rank keeps the bond */
+    g_assert(li >= 0);
+    if (dest[li] >= 0 && d->replicated) continue; /* before the first cut: its owner has it too */
+    GByteArray *out = dest[li] >= 0 ? o->bonds[dest[li]] : o->kept_bonds;
     g_byte_array_append(out, (const guint8 *)&h, sizeof h);
     g_byte_array_append(out, (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
                         (guint)(Bd->n_hist * sizeof(double)));
@@ -369,7 +462,7 @@ send_ghosts(HdemSim *sim, GByteArray **out)
       double x = B->x[i][d->axis];
       if (x >= lo && x < hi) {
         g_array_append_val(d->send[r], i);
-        pack_ball(out[r], B, i);
+        pack_ball(out[r], sim, i, TRUE);
       }
     }
   }
@@ -450,16 +543,21 @@ rebuild(HdemSim *sim, GError **error)
   HdemBalls *B = &sim->balls;
   int n = d->size;
   cut_slabs(sim);
-  int *dest = destinations(sim);
+  int *clump_dest;
+  int *dest = destinations(sim, &clump_dest);
   Outgoing o = {buffers_new(n), buffers_new(n), buffers_new(n), buffers_new(n), g_byte_array_new()};
   pack_outgoing(sim, dest, &o);
+  GByteArray **out_clumps = buffers_new(n), **in_clumps = buffers_new(n);
+  pack_clumps(sim, clump_dest, out_clumps);
   g_free(dest);
+  g_free(clump_dest);
   GByteArray **in_balls = buffers_new(n), **in_pairs = buffers_new(n), **in_walls = buffers_new(n),
              **in_bonds = buffers_new(n);
   hdem_mpi_exchange(o.balls, in_balls, FALSE);
   hdem_mpi_exchange(o.pairs, in_pairs, FALSE);
   hdem_mpi_exchange(o.walls, in_walls, FALSE);
   hdem_mpi_exchange(o.bonds, in_bonds, FALSE);
+  hdem_mpi_exchange(out_clumps, in_clumps, FALSE);
 
   /* the own balls: those that stay, then the arrivals; old ghosts are gone */
   g_hash_table_remove_all(d->ghost);
@@ -470,6 +568,9 @@ rebuild(HdemSim *sim, GError **error)
       memcpy(&rec, in_balls[r]->data + off, sizeof rec);
       unpack_ball(B, hdem_balls_insert(B, rec.id), &rec);
     }
+  add_clumps(sim, in_clumps);
+  buffers_free(out_clumps, n);
+  buffers_free(in_clumps, n);
   if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0)
     g_free(hdem_sim_sort_balls(sim));
   d->n_owned = B->n;
@@ -514,18 +615,14 @@ rebuild(HdemSim *sim, GError **error)
 
   /* the lists over own balls and ghosts, histories by id */
   B->n = d->n_owned + d->n_ghost;
-  gint64 *map = NULL;
+  gint64 *map = NULL; /* NULL at the first build: there is no old list */
   if (d->built_id) {
     map = g_new(gint64, MAX(d->n_built, 1));
     for (gint64 k = 0; k < d->n_built; k++) map[k] = local_index(sim, d->built_id[k]);
   }
   sim->nb.ghosts_from = d->n_owned;
   if (ok) {
-    if (!map) { /* first build: no old list to carry over */
-      hdem_neighbor_build(&sim->nb, B, &sim->walls, NULL, NULL, NULL);
-    } else {
-      hdem_neighbor_build(&sim->nb, B, &sim->walls, map, hdem_sim_pair_flip, sim);
-    }
+    hdem_neighbor_build(&sim->nb, B, &sim->walls, map, hdem_sim_pair_flip, sim);
     GByteArray *h = g_byte_array_new();
     concat(h, in_pairs, n);
     restore_histories(sim, h, FALSE);
@@ -541,6 +638,7 @@ rebuild(HdemSim *sim, GError **error)
   if (B->n > 0) memcpy(d->built_id, B->id, sizeof(int64_t) * (gsize)B->n);
   d->n_built = B->n;
   d->owned_built = d->n_owned;
+  if (d->replicated) d->installed0 = sim->bonds.installed;
   d->replicated = FALSE;
   gint64 crossing = 0; /* bonds with an end on another rank */
   for (gint64 k = 0; k < sim->bonds.n; k++) crossing += sim->bonds.j[k] >= d->n_owned;
@@ -621,8 +719,10 @@ debug_check(HdemSim *sim, GError **error)
     int64_t key = MIN(a, b) * (1 << 30) + MAX(a, b); /* ids below 2^30 in a debug run */
     g_byte_array_append(bonds[0], (const guint8 *)&key, sizeof key);
   }
-  double counts[2] = {(double)d->removed, (double)Bd->breaks->len};
-  hdem_mpi_reduce(counts, 2, HDEM_MPI_SUM);
+  double counts[3] = {(double)d->removed, (double)Bd->breaks->len,
+                      (double)(Bd->installed - d->installed0)};
+  hdem_mpi_reduce(counts, 3, HDEM_MPI_SUM);
+  gint64 installed = d->installed0 + (gint64)counts[2];
   d->removed = 0;
   gint64 n_balls, n_bonds;
   gboolean ok = unique_on_root(d, ids, &n_balls);
@@ -638,10 +738,10 @@ debug_check(HdemSim *sim, GError **error)
     else if (d->checked >= 0 && n_balls != d->checked - (gint64)counts[0])
       why = g_strdup_printf("%" G_GINT64_FORMAT " balls, expected %" G_GINT64_FORMAT, n_balls,
                             d->checked - (gint64)counts[0]);
-    else if (n_bonds + (gint64)counts[1] != Bd->installed)
+    else if (n_bonds + (gint64)counts[1] != installed)
       why = g_strdup_printf("%" G_GINT64_FORMAT " intact and %g broken bonds of %" G_GINT64_FORMAT
                             " installed",
-                            n_bonds, counts[1], Bd->installed);
+                            n_bonds, counts[1], installed);
   }
   d->checked = n_balls;
   ok = hdem_mpi_all(why == NULL);
@@ -814,7 +914,7 @@ hdem_domain_gather_begin(HdemSim *sim)
   HdemBonds *Bd = &sim->bonds;
   int n = d->size;
   GByteArray **out = buffers_new(n), **in = buffers_new(n);
-  for (gint64 i = 0; i < B->n; i++) pack_ball(out[0], B, i);
+  for (gint64 i = 0; i < B->n; i++) pack_ball(out[0], sim, i, FALSE);
   gsize brec = sizeof(BondHead) + Bd->n_hist * sizeof(double);
   GByteArray **bout = buffers_new(n), **bin = buffers_new(n);
   for (gint64 k = 0; k < Bd->n; k++) {
@@ -837,6 +937,10 @@ hdem_domain_gather_begin(HdemSim *sim)
   hdem_mpi_exchange(out, in, FALSE);
   hdem_mpi_exchange(bout, bin, FALSE);
   hdem_mpi_exchange(kout, kin, FALSE);
+  double totals[2] = {0.0, (double)(Bd->installed - d->installed0)};
+  for (gint64 c = 0; c < sim->clumps.n; c++) totals[0] += !sim->clumps.released[c];
+  hdem_mpi_reduce(totals, 2, HDEM_MPI_SUM);
+  d->clumps_total = (gint64)totals[0];
   if (d->rank == 0) {
     GArray *all = g_array_new(FALSE, FALSE, sizeof(BallRecord));
     for (int r = 0; r < n; r++)
@@ -872,7 +976,7 @@ hdem_domain_gather_begin(HdemSim *sim)
                Bd->n_hist * sizeof(double));
       }
     }
-    Bd->installed = d->saved_bonds.installed;
+    Bd->installed = d->installed0 + (gint64)totals[1];
     d->gathered = TRUE;
   }
   buffers_free(out, n), buffers_free(in, n);
@@ -896,4 +1000,18 @@ gboolean
 hdem_domain_gathered(const HdemDomain *d)
 {
   return d->gathered;
+}
+
+gint64
+hdem_domain_clumps_total(const HdemDomain *d)
+{
+  return d->clumps_total;
+}
+
+gint64
+hdem_domain_clump_index(const HdemDomain *d, gint64 id)
+{
+  for (guint c = 0; c < d->clump_id->len; c++)
+    if (g_array_index(d->clump_id, int64_t, c) == id) return c;
+  return -1;
 }

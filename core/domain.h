@@ -17,8 +17,11 @@
  * counts, wall loads) are reduced over the ranks, so every rank holds the
  * global values; rank 0 gathers the balls for the output.
  *
- * Not supported yet (the run stops with an error at setup): clumps,
- * outlets, checkpoints, and machines that add balls during the run. */
+ * A clump goes with its centre of mass, its members with it (ghost members
+ * show the clump's mass).
+ *
+ * Not supported yet (the run stops with an error at setup): outlets,
+ * checkpoints, and machines that add balls during the run. */
 #pragma once
 
 #include <glib.h>
@@ -63,3 +66,7 @@ void hdem_domain_gather_begin(HdemSim *sim);
 void hdem_domain_gather_end(HdemSim *sim);
 /* TRUE on rank 0 between the two. */
 gboolean hdem_domain_gathered(const HdemDomain *d);
+/* Clumps over all ranks when gathered (not released). */
+gint64 hdem_domain_clumps_total(const HdemDomain *d);
+/* This rank's index of the clump made as number `id`, -1 if another rank has it. */
+gint64 hdem_domain_clump_index(const HdemDomain *d, gint64 id);

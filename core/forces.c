@@ -808,16 +808,22 @@ gather_rows(HdemSim *sim, gint64 r0, gint64 r1)
 }
 
 /* Completes every ball's force over the pair chunks (on the threads, split
- * as the pair phase was), then sums clump members into their clumps. */
+ * as the pair phase was). */
 static void
 gather(HdemSim *sim)
 {
-  HdemBalls *B = &sim->balls;
-  hdem_bonds_index(&sim->bonds, B->n);
+  hdem_bonds_index(&sim->bonds, sim->balls.n);
   gint64 chunks = (gint64)sim->chunks_pairs->len - 1;
   const gint64 *b = (const gint64 *)sim->chunks_pairs->data;
 #pragma omp parallel for schedule(static) num_threads(sim->threads) if (chunks > 1)
   for (gint64 c = 0; c < chunks; c++) gather_rows(sim, b[c], b[c + 1]);
+}
+
+/* Sums the members' forces into their clumps. */
+static void
+gather_clumps(HdemSim *sim)
+{
+  HdemBalls *B = &sim->balls;
   HdemClumps *C = &sim->clumps;
 #pragma omp parallel for schedule(static) num_threads(sim->threads) if (C->n > 256)
   for (gint64 c = 0; c < C->n; c++) {
@@ -867,10 +873,11 @@ hdem_sim_forces(HdemSim *sim, GError **error)
     hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
   }
   gather(sim);
-  if (sim->domain) {
+  if (sim->domain) { /* the ghosts' shares to their owners, before the clumps sum them */
     hdem_domain_end_forces(sim, TRUE);
     reduce_sums(&sums);
   }
+  gather_clumps(sim);
   wall_loads(sim);
 
   sim->contacts = sums.contacts;

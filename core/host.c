@@ -587,15 +587,20 @@ place(HdemSim *sim, HdemPlace *spec)
 static int64_t
 clump_count(HdemSim *sim)
 {
+  if (sim->domain && hdem_domain_gathered(sim->domain))
+    return hdem_domain_clumps_total(sim->domain);
   gint64 n = 0;
   for (gint64 c = 0; c < sim->clumps.n; c++) n += !sim->clumps.released[c];
-  return n;
+  return (int64_t)hdem_domain_sum(sim, (double)n);
 }
 
+/* `clump` counts the clumps as they were made; over MPI ranks the rank that
+ * holds it releases it, the others have nothing to do. */
 static int
 clump_release(HdemSim *sim, int64_t clump, int32_t type, double gap)
 {
   if (type >= 0 && !valid_bond_type(sim, type)) return HDEM_ERROR;
+  if (sim->domain && (clump = hdem_domain_clump_index(sim->domain, clump)) < 0) return HDEM_OK;
   GError *e = NULL;
   if (hdem_sim_clump_release(sim, clump, (gint16)type, gap, &e)) return HDEM_OK;
   set_sim_error(sim, e);

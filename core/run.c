@@ -348,8 +348,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   HdemRunState *rs = resumed ? resumed : &own;
   char *h5 = g_build_filename(dir, "results.h5", NULL);
   gboolean writer = !sim->domain || hdem_mpi_rank() == 0; /* over MPI ranks, rank 0 writes */
-  if (!writer) {
-  } else if (ok && resumed) {
+  if (ok && writer && resumed) {
     ok = (res = hdem_results_open_resume(h5, rs->snapshots, &e)) != NULL;
     for (guint k = 0; ok && k < sim->histories->len; k++) {
       HdemHistory *h = g_ptr_array_index(sim->histories, k);
@@ -357,7 +356,7 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
       ok = handle != -1;
       h->h5 = handle >= 0 ? handle : -1;
     }
-  } else if (ok) {
+  } else if (ok && writer) {
     ok = (res = hdem_results_create(h5, &e)) != NULL;
     if (ok) {
       char *yaml = hdem_node_to_yaml(sim->config);
@@ -374,6 +373,11 @@ run_sim(HdemSim *sim, const char *dir, gboolean show_progress, HdemRunState *res
   if (ok && sim->output.vtk && writer) ok = (vtk = hdem_vtk_new(dir, &e)) != NULL;
   for (guint k = 0; vtk && resumed && k < rs->snap_time->len; k++)
     hdem_vtk_add_existing(vtk, (int)k, g_array_index(rs->snap_time, double, k));
+  if (sim->domain && !hdem_mpi_all(ok) && ok) { /* no rank runs on when rank 0 cannot write */
+    g_set_error(&e, G_FILE_ERROR, G_FILE_ERROR_FAILED, "rank 0 could not create the results in %s",
+                dir);
+    ok = FALSE;
+  }
   Schedule hist = {sim->output.history_every, rs->hist_next};
   Schedule snap = {sim->output.snapshot_every, rs->snap_next};
   Schedule ck = {sim->output.checkpoint_every, rs->ck_next};

@@ -560,6 +560,11 @@ hdem_sim_step(HdemSim *sim, GError **error)
   double t0 = hdem_clock(), t1;
   if (!hook(sim, mc->pre_step, "pre_step", error)) return FALSE;
   if (sim->growths->len) grow(sim, sim->time + sim->dt);
+  if (sim->domain && sim->dt_mode == HDEM_DT_AUTO) { /* bonds a rank installed stiffen it */
+    double stale = sim->dt_stale;
+    hdem_mpi_reduce(&stale, 1, HDEM_MPI_MAX);
+    sim->dt_stale = stale > 0;
+  }
   if (sim->dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
   double dt = sim->dt;
   t1 = hdem_clock();

@@ -82,6 +82,38 @@ output: {history_every: 0.005 s, snapshot_every: 0.02 s}
 """
 
 
+CLUMPS = GRAIN.format(0.3) + """name: clumps
+seed: 1
+bonds:
+  core: {model: parallel_bond, params: {kn: 1e9 Pa/m, ks: 1e9 Pa/m, tensile_strength: 1 MPa,
+                                        shear_strength: 1 MPa}}
+solver: {timestep: 4e-6 s, damping: {local: 0.1}, gravity: [0, 0, -9.81 m/s^2], duration: 0.05 s}
+machine:
+  plugin: scene
+  params:
+    walls:
+      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
+      - {name: box, type: plane, point: [-40 mm, 0, 0], normal: [1, 0, 0], material: steel}
+      - {name: box, type: plane, point: [40 mm, 0, 0], normal: [-1, 0, 0], material: steel}
+      - {name: box, type: plane, point: [0, -12 mm, 0], normal: [0, 1, 0], material: steel}
+      - {name: box, type: plane, point: [0, 12 mm, 0], normal: [0, -1, 0], material: steel}
+    particles:
+      - {template: stem, outer_diameter: 6 mm, wall_thickness: 2 mm, length: 8 mm, as: clump,
+         bond: core, release: 0.04 s, material: grain, count: 2, velocity: [1.5 m/s, 0, 0],
+         region: {type: box, lo: [-39 mm, -11 mm, 22 mm], hi: [-10 mm, 11 mm, 40 mm]}}
+    generate:
+      - {region: {type: box, lo: [-40 mm, -12 mm, 0], hi: [40 mm, 12 mm, 20 mm]}, count: 500,
+         radius: 1.2 mm, radius_max: 1.5 mm, material: grain}
+histories:
+  - {name: t, quantity: time}
+  - {name: ek, quantity: energy.kinetic}
+  - {name: clumps, quantity: clumps.count}
+  - {name: bonds, quantity: bonds.count}
+  - {name: fragments, quantity: fragments.count}
+output: {history_every: 0.002 s, snapshot_every: 0.01 s}
+"""
+
+
 def lattice(path):
     r, s = 1e-3, 1.99e-3
     with open(path, "w") as f:
@@ -249,6 +281,30 @@ class Domain(test_mpi.TmpDirCase):
         scale = np.abs(h1["ek"]).max()
         self.assertLess(np.abs(h1["ek"][:31] - h2["ek"][:31]).max(), 1e-12 * scale)
 
+    def test_clumps_cross_ranks_whole(self):
+        """Two stem clumps fly at 1.5 m/s along the cut axis over a bed of free balls, cross
+        into the other rank's slab with all their 216 members, hit the far wall and are
+        released into bonded clusters at 0.04 s. Up to the release the runs agree to
+        round-off; the release and the bonds it installs happen once, on the clump's rank.
+        (After the release the stems' members, bonded and touching at zero gap, part by
+        1e-4 within 100 steps: so do two one-rank runs that only sort the balls differently.)"""
+        cfg = self.write("clumps.yaml", CLUMPS)
+        one, two = os.path.join(self.tmp, "clumps1"), os.path.join(self.tmp, "clumps2")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        log = self.run_ranks(cfg, two, 2)
+        moved = [int(m) for m in re.findall(r"rebuilt, (\d+) balls moved", log)]
+        self.assertGreaterEqual(max(moved), 216, log)  # a whole clump changed rank
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        for k in ("clumps", "bonds", "fragments"):
+            self.assertTrue(np.array_equal(h1[k], h2[k]), k)
+        self.assertEqual(list(h2["clumps"][[0, -1]]), [2, 0])  # released
+        self.assertGreater(h2["bonds"][-1], 100)
+        before = h1["t"] < 0.04
+        self.assertLess(np.abs(h1["ek"][before] - h2["ek"][before]).max(), 1e-12 * h1["ek"].max())
+        s1, s2 = snapshots(os.path.join(one, "results.h5")), snapshots(os.path.join(two, "results.h5"))
+        self.assertLess(np.abs(s1[3]["position"] - s2[3]["position"]).max(), 1e-12)  # 0.03 s
+
     def test_refused_with_a_reason(self):
         tensile = self.write("tensile.yaml", test_mpi.FIBRE)
         r = test_mpi.run([tensile, "--out", os.path.join(self.tmp, "refused")], mpi=2)
@@ -256,15 +312,12 @@ class Domain(test_mpi.TmpDirCase):
         self.assertIn("machine tensile_tester does not declare that it can run over 2 MPI ranks",
                       r.stderr)
         self.assertIn("run it without mpirun", r.stderr)
-        clumps = self.write("clumps.yaml", SHEAR.replace(
-            "    import:", "    particles: [{template: stem, outer_diameter: 6 mm, wall_thickness: 2 mm,\n"
-            "                 length: 8 mm, as: clump, material: grain, count: 1,\n"
-            "                 region: {type: box, lo: [5 mm, 3 mm, 15 mm], hi: [25 mm, 13 mm, 30 mm]}}]\n"
-            "    import:"))
+        outlet = self.write("outlet.yaml", SHEAR + "outlets: [{name: out, type: plane, "
+                            "point: [0, 0, 30 mm], normal: [0, 0, 1]}]\n")
         lattice(os.path.join(self.tmp, "lattice.txt"))
-        r = test_mpi.run([clumps, "--out", os.path.join(self.tmp, "refused2")], mpi=2)
+        r = test_mpi.run([outlet, "--out", os.path.join(self.tmp, "refused2")], mpi=2)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("does not support clumps yet", r.stderr)
+        self.assertIn("does not support outlets yet", r.stderr)
 
 
 if __name__ == "__main__":
