@@ -46,7 +46,7 @@ hdem_sim_bond_touching(HdemSim *sim, gint16 type, const gint64 *balls, gint64 n,
     next[a] = head[cell[a]];
     head[cell[a]] = a;
   }
-  hdem_bonds_index(&sim->bonds, B->n);
+  hdem_bonds_index(&sim->bonds, hdem_sim_store_len(sim));
   gint64 installed = 0;
   for (gint64 a = 0; a < n; a++) {
     gint64 i = balls[a], ca = cell[a];

@@ -35,6 +35,7 @@ struct HdemDomain {
   /* what rank 0 set aside while the gathered balls are in the store */
   HdemBalls saved_balls;
   HdemBonds saved_bonds;
+  GArray *saved_outflow;
   gboolean gathered;
 };
 
@@ -127,8 +128,7 @@ hdem_domain_start(HdemSim *sim, GError **error)
                 sim->config_path, mc->name, hdem_mpi_size());
     return FALSE;
   }
-  const char *why = sim->outlets->len > 0 ? "outlets"
-                    : !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
+  const char *why = !isnan(sim->output.checkpoint_every) || !isnan(sim->output.checkpoint_wall)
                         ? "checkpoints"
                         : NULL;
   if (why) {
@@ -184,10 +184,15 @@ hdem_domain_ball_total(const HdemDomain *d)
   return d->n_total;
 }
 
-gint64
+void
 hdem_domain_removing(HdemDomain *d, gint64 count)
 {
   d->removed += count;
+}
+
+gint64
+hdem_domain_store_len(const HdemDomain *d)
+{
   return d->n_owned + d->n_ghost;
 }
 
@@ -896,6 +901,15 @@ compare_id(gconstpointer a, gconstpointer b)
   return (x > y) - (x < y);
 }
 
+/* Outflow records by time, then the piece's lowest ball id. */
+static int
+compare_outflow(gconstpointer a, gconstpointer b)
+{
+  const HdemOutflowRecord *x = a, *y = b;
+  if (x->time != y->time) return x->time < y->time ? -1 : 1;
+  return (x->id > y->id) - (x->id < y->id);
+}
+
 /* Break records (time, i, j, ...) by time, then ball ids. */
 static int
 compare_break(const void *a, const void *b)
@@ -923,6 +937,11 @@ hdem_domain_gather_begin(HdemSim *sim)
     g_byte_array_append(bout[0], (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
                         (guint)(Bd->n_hist * sizeof(double)));
   }
+  /* the pieces that left through outlets */
+  GByteArray **oout = buffers_new(n), **oin = buffers_new(n);
+  g_byte_array_append(oout[0], (const guint8 *)sim->outflow->data,
+                      (guint)(sim->outflow->len * sizeof(HdemOutflowRecord)));
+  hdem_mpi_exchange(oout, oin, FALSE);
   /* the breaks: time, ids, type, mode and history, as doubles */
   gsize nbh = 5 + Bd->n_hist;
   GByteArray **kout = buffers_new(n), **kin = buffers_new(n);
@@ -977,11 +996,17 @@ hdem_domain_gather_begin(HdemSim *sim)
       }
     }
     Bd->installed = d->installed0 + (gint64)totals[1];
+    d->saved_outflow = sim->outflow;
+    sim->outflow = g_array_new(FALSE, FALSE, sizeof(HdemOutflowRecord));
+    for (int r = 0; r < n; r++)
+      g_array_append_vals(sim->outflow, oin[r]->data, oin[r]->len / sizeof(HdemOutflowRecord));
+    g_array_sort(sim->outflow, compare_outflow);
     d->gathered = TRUE;
   }
   buffers_free(out, n), buffers_free(in, n);
   buffers_free(bout, n), buffers_free(bin, n);
   buffers_free(kout, n), buffers_free(kin, n);
+  buffers_free(oout, n), buffers_free(oin, n);
 }
 
 void
@@ -993,6 +1018,8 @@ hdem_domain_gather_end(HdemSim *sim)
   hdem_bonds_clear(&sim->bonds);
   sim->balls = d->saved_balls;
   sim->bonds = d->saved_bonds;
+  g_array_free(sim->outflow, TRUE);
+  sim->outflow = d->saved_outflow;
   d->gathered = FALSE;
 }
 

@@ -20,8 +20,11 @@
  * A clump goes with its centre of mass, its members with it (ghost members
  * show the clump's mass).
  *
- * Not supported yet (the run stops with an error at setup): outlets,
- * checkpoints, and machines that add balls during the run. */
+ * A piece beyond an outlet leaves from its rank; one bonded across ranks
+ * waits until it is on one.
+ *
+ * Not supported yet (the run stops with an error at setup): checkpoints,
+ * and machines that add balls during the run. */
 #pragma once
 
 #include <glib.h>
@@ -55,9 +58,10 @@ double hdem_domain_sum(const HdemSim *sim, double v);
 
 /* Balls over all ranks. */
 gint64 hdem_domain_ball_total(const HdemDomain *d);
-/* Notes that `count` own balls are being removed; returns the length of
- * the store with the ghosts (the indices the bonds may refer to). */
-gint64 hdem_domain_removing(HdemDomain *d, gint64 count);
+/* Notes that `count` own balls are being removed (the debug check). */
+void hdem_domain_removing(HdemDomain *d, gint64 count);
+/* Own balls and ghosts, as the last force evaluation had them. */
+gint64 hdem_domain_store_len(const HdemDomain *d);
 
 /* Rank 0 swaps in every rank's balls and bonds (ordered by ball id) for
  * writing results; the others keep theirs. Collective. Undo with

@@ -514,7 +514,7 @@ bond_add(HdemSim *sim, int32_t type, int64_t i, int64_t j)
                       "bond_add: balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT
                       " are not two different balls",
                       (gint64)i, (gint64)j);
-  hdem_bonds_index(&sim->bonds, sim->balls.n);
+  hdem_bonds_index(&sim->bonds, hdem_sim_store_len(sim));
   if (hdem_bonds_has(&sim->bonds, i, j))
     return host_error(
         sim, "bond_add: balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT " are bonded already",
@@ -663,6 +663,8 @@ outlets_from_node(HdemSim *sim, const HdemNode *seq)
   return HDEM_ERROR;
 }
 
+/* The records of this process (over MPI ranks, of the pieces that left from
+ * this rank's balls: outflow_mass is the one summed over the ranks). */
 static int64_t
 outflow_count(HdemSim *sim)
 {

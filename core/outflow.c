@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "domain.h"
 #include "params.h"
 #include "region.h"
 #include "results.h"
@@ -234,6 +235,8 @@ hdem_outlets_from_node(HdemSim *sim, const HdemNode *seq, GError **error)
 
 /* ---------------- quantities and results ---------------- */
 
+/* Over MPI ranks (domain.h) the masses, counts and energy below are summed
+ * over the ranks, each of which records the pieces that leave from it. */
 double
 hdem_domain_mass(const HdemSim *sim)
 {
@@ -244,7 +247,23 @@ hdem_domain_mass(const HdemSim *sim)
     if (B->clump[i] < 0 && !B->doomed[i]) m += B->mass[i];
   for (gint64 c = 0; c < C->n; c++)
     if (!C->released[c]) m += C->mass[c];
-  return m;
+  return hdem_domain_sum(sim, m);
+}
+
+double
+hdem_outflow_energy(const HdemSim *sim)
+{
+  return hdem_domain_sum(sim, sim->e_outflow);
+}
+
+gint64
+hdem_outflow_count(const HdemSim *sim, gint32 outlet)
+{
+  gint64 n = 0;
+  for (guint k = 0; k < sim->outlets->len; k++)
+    if (outlet < 0 || (guint)outlet == k)
+      n += g_array_index(sim->outlets, HdemOutletState, k).count;
+  return (gint64)hdem_domain_sum(sim, (double)n);
 }
 
 static double
@@ -264,7 +283,7 @@ hdem_outflow_mass(const HdemSim *sim, gint32 outlet, gint32 pclass)
     const HdemOutletState *o = &g_array_index(sim->outlets, HdemOutletState, k);
     m += pclass < 0 ? o->mass : outlet_class_mass(o, pclass);
   }
-  return m;
+  return hdem_domain_sum(sim, m);
 }
 
 typedef enum { OQ_MASS, OQ_COUNT, OQ_CLASS_MASS, OQ_DOMAIN, OQ_ENERGY } OutflowTag;
@@ -279,23 +298,21 @@ outflow_fn(void *data, HdemSim *sim, int64_t select, double *out)
 {
   (void)select;
   const OutflowQuantity *q = data;
-  const HdemOutletState *o =
-      q->outlet >= 0 ? &g_array_index(sim->outlets, HdemOutletState, q->outlet) : NULL;
   switch (q->tag) {
     case OQ_MASS:
-      *out = o->mass;
+      *out = hdem_outflow_mass(sim, q->outlet, -1);
       break;
     case OQ_COUNT:
-      *out = (double)o->count;
+      *out = (double)hdem_outflow_count(sim, q->outlet);
       break;
     case OQ_CLASS_MASS:
-      *out = outlet_class_mass(o, q->pclass);
+      *out = hdem_outflow_mass(sim, q->outlet, q->pclass);
       break;
     case OQ_DOMAIN:
       *out = hdem_domain_mass(sim);
       break;
     case OQ_ENERGY:
-      *out = sim->e_outflow;
+      *out = hdem_outflow_energy(sim);
       break;
   }
   return HDEM_OK;
@@ -342,18 +359,24 @@ hdem_outflow_summarize(HdemSim *sim)
   for (guint k = 0; k < sim->outlets->len; k++) {
     const HdemOutletState *o = &g_array_index(sim->outlets, HdemOutletState, k);
     char *r = g_strdup_printf("outflow.%s.mass", o->name);
-    sim->host->result(sim, r, "kg", o->mass);
+    sim->host->result(sim, r, "kg", hdem_outflow_mass(sim, (gint32)k, -1));
     g_free(r);
     r = g_strdup_printf("outflow.%s.count", o->name);
-    sim->host->result(sim, r, "1", (double)o->count);
+    sim->host->result(sim, r, "1", (double)hdem_outflow_count(sim, (gint32)k));
     g_free(r);
     for (guint c = 0; c < sim->classes->len; c++) {
       r = g_strdup_printf("outflow.%s.class.%s.mass", o->name,
                           (const char *)g_ptr_array_index(sim->classes, c));
-      sim->host->result(sim, r, "kg", outlet_class_mass(o, (gint32)c));
+      sim->host->result(sim, r, "kg", hdem_outflow_mass(sim, (gint32)k, (gint32)c));
       g_free(r);
     }
   }
+  gint64 across = (gint64)hdem_domain_sum(sim, (double)sim->outflow_across);
+  if (across > 0)
+    hdem_sim_warn(sim,
+                  "%" G_GINT64_FORMAT " times a bonded piece reached an outlet while its balls "
+                  "were on two MPI ranks: it stayed in until it was on one (domain.h)",
+                  across);
   sim->host->result(sim, "domain.mass", "kg", hdem_domain_mass(sim));
 }
 
@@ -463,7 +486,7 @@ piece_length(const HdemBalls *B, const gint64 *ball, guint n)
 static void
 mark_begin(HdemSim *sim)
 {
-  gint64 n = sim->balls.n;
+  gint64 n = hdem_sim_store_len(sim);
   if (sim->outflow_mark_cap < n) {
     gint64 cap = MAX(n, 2 * sim->outflow_mark_cap);
     sim->outflow_mark = g_renew(guint32, sim->outflow_mark, cap);
@@ -478,14 +501,19 @@ mark_begin(HdemSim *sim)
 }
 
 typedef struct {
-  GArray *balls;  /* gint64: ball indices of the piece */
-  GArray *clumps; /* gint64: clumps of the piece */
-  GArray *stack;  /* gint64: balls still to expand */
+  GArray *balls;   /* gint64: ball indices of the piece */
+  GArray *clumps;  /* gint64: clumps of the piece */
+  GArray *stack;   /* gint64: balls still to expand */
+  gboolean across; /* a bond leads to another rank's ball (a ghost, domain.h) */
 } Piece;
 
 static void
 visit(HdemSim *sim, Piece *p, gint64 i)
 {
+  if (i >= sim->ghosts_from) { /* not this rank's: the piece cannot be judged here */
+    p->across = TRUE;
+    return;
+  }
   if (sim->outflow_mark[i] == sim->outflow_stamp || sim->balls.doomed[i]) return;
   sim->outflow_mark[i] = sim->outflow_stamp;
   g_array_append_val(p->stack, i);
@@ -501,6 +529,7 @@ trace(HdemSim *sim, Piece *p, gint64 seed)
   g_array_set_size(p->balls, 0);
   g_array_set_size(p->clumps, 0);
   g_array_set_size(p->stack, 0);
+  p->across = FALSE;
   visit(sim, p, seed);
   while (p->stack->len) {
     gint64 i = g_array_index(p->stack, gint64, p->stack->len - 1);
@@ -537,6 +566,10 @@ leave_if_out(HdemSim *sim, Piece *p)
   const gint64 *clump = (const gint64 *)p->clumps->data;
   guint n = p->balls->len, nc = p->clumps->len;
   double mass = 0.0, mx[3] = {0, 0, 0}, mv[3] = {0, 0, 0};
+  if (p->across) {
+    sim->outflow_across++;
+    return;
+  }
   for (guint a = 0; a < n; a++) {
     gint64 i = ball[a];
     if (B->clump[i] >= 0) continue; /* counted with its clump */
@@ -646,7 +679,7 @@ hdem_outflow_step(HdemSim *sim, GError **error)
   if (!seeds) return TRUE;
   /* trace the pieces of those balls only */
   mark_begin(sim);
-  hdem_bonds_index(&sim->bonds, B->n);
+  hdem_bonds_index(&sim->bonds, hdem_sim_store_len(sim));
   Piece p = {g_array_new(FALSE, FALSE, sizeof(gint64)), g_array_new(FALSE, FALSE, sizeof(gint64)),
              g_array_new(FALSE, FALSE, sizeof(gint64))};
   for (guint s = 0; s < seeds->len; s++) {

@@ -42,6 +42,11 @@ typedef struct {
   GArray *class_mass;  /* double: kg passed so far per particle class (index = class) */
 } HdemOutletState;
 
+/* Pieces that left through `outlet` (-1: all) and the energy they carried
+ * out (J), over all ranks. */
+gint64 hdem_outflow_count(const HdemSim *sim, gint32 outlet);
+double hdem_outflow_energy(const HdemSim *sim);
+
 /* Sets up and frees the outlet, record and class tables of a sim. */
 void hdem_outflow_init(HdemSim *sim);
 void hdem_outflow_clear(HdemSim *sim);

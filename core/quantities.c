@@ -108,7 +108,7 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
        * constant when the books balance */
       *out = hdem_sim_kinetic_energy(sim) + sim->e_strain + sim->e_bond +
              hdem_sim_potential_energy(sim) + sim->e_damping + sim->e_contact_dissipation +
-             sim->e_bond_broken + sim->e_outflow - sim->e_boundary;
+             sim->e_bond_broken + hdem_outflow_energy(sim) - sim->e_boundary;
       break;
     case Q_CONTACTS:
       *out = (double)sim->contacts;

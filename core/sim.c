@@ -602,7 +602,8 @@ hdem_sim_step(HdemSim *sim, GError **error)
   if (sim->balls.n_doomed > 0) {
     gint64 old_n = sim->balls.n;
     /* the ghosts after the own balls (domain.h) keep their places */
-    gint64 len = sim->domain ? hdem_domain_removing(sim->domain, sim->balls.n_doomed) : old_n;
+    gint64 len = hdem_sim_store_len(sim);
+    if (sim->domain) hdem_domain_removing(sim->domain, sim->balls.n_doomed);
     gint64 *map = g_new(gint64, MAX(len, 1));
     hdem_balls_sweep(&sim->balls, map);
     for (gint64 k = old_n; k < len; k++) map[k] = k;
@@ -683,6 +684,12 @@ gint64
 hdem_sim_ball_total(const HdemSim *sim)
 {
   return sim->domain ? hdem_domain_ball_total(sim->domain) : sim->balls.n;
+}
+
+gint64
+hdem_sim_store_len(const HdemSim *sim)
+{
+  return sim->domain ? MAX(sim->balls.n, hdem_domain_store_len(sim->domain)) : sim->balls.n;
 }
 
 gint64

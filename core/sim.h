@@ -220,6 +220,7 @@ struct HdemSim {
   guint32 *outflow_mark;   /* per ball: stamp of the last outflow search that visited it */
   gint64 outflow_mark_cap; /* allocated length of outflow_mark */
   guint32 outflow_stamp;   /* stamp of the current outflow search */
+  gint64 outflow_across;   /* pieces beyond an outlet left in because they span MPI ranks */
 
   HdemOutputSettings output;
   double loop_time;   /* wall-clock seconds spent in the step loop */
@@ -293,6 +294,9 @@ const gint64 *hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n);
 const gboolean *hdem_sim_pair_flip(void *sim, gint64 i, gint64 j);
 /* Balls over all ranks (sim->balls.n on one). */
 gint64 hdem_sim_ball_total(const HdemSim *sim);
+/* The indices bonds may refer to: the own balls and, over ranks, the
+ * ghosts after them (domain.h). */
+gint64 hdem_sim_store_len(const HdemSim *sim);
 /* Cuts the rows of the pair list into chunks_pairs (forces.c). */
 void hdem_sim_chunk_pairs(HdemSim *sim);
 /* Random non-overlapping placement of balls, and of template copies (generate.c). */

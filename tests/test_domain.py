@@ -87,7 +87,7 @@ seed: 1
 bonds:
   core: {model: parallel_bond, params: {kn: 1e9 Pa/m, ks: 1e9 Pa/m, tensile_strength: 1 MPa,
                                         shear_strength: 1 MPa}}
-solver: {timestep: 4e-6 s, damping: {local: 0.1}, gravity: [0, 0, -9.81 m/s^2], duration: 0.05 s}
+solver: {timestep: 3e-6 s, damping: {local: 0.1}, gravity: [0, 0, -9.81 m/s^2], duration: 0.05 s}
 machine:
   plugin: scene
   params:
@@ -305,6 +305,38 @@ class Domain(test_mpi.TmpDirCase):
         s1, s2 = snapshots(os.path.join(one, "results.h5")), snapshots(os.path.join(two, "results.h5"))
         self.assertLess(np.abs(s1[3]["position"] - s2[3]["position"]).max(), 1e-12)  # 0.03 s
 
+    def test_outlet_over_ranks(self):
+        """The clumps and the balls they splash leave through an outlet plane: the same
+        pieces at the same steps with the same masses as on one rank, counted once."""
+        cfg = self.write("outlet.yaml", CLUMPS.replace(" bond: core, release: 0.04 s,", "").replace(
+            "histories:", "outlets: [{name: out, type: plane, point: [30 mm, 0, 0], normal: [1, 0, 0]}]\n"
+            "histories:\n  - {name: passed, quantity: outflow.out.mass}\n"
+            "  - {name: balance, quantity: energy.balance}"))
+        one, two = os.path.join(self.tmp, "outlet1"), os.path.join(self.tmp, "outlet2")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.run_ranks(cfg, two, 2)
+        rec = []
+        for d in (one, two):
+            with h5py.File(os.path.join(d, "results.h5"), "r") as f:
+                g = f["outflow/records"]
+                cols = {k: g[k][()] for k in ("time", "id", "mass", "kind", "balls")}
+            order = np.lexsort((cols["id"], cols["time"]))
+            rec.append({k: v[order] for k, v in cols.items()})
+        self.assertGreater(len(rec[0]["time"]), 20)
+        self.assertEqual(list(rec[0]["kind"]).count(1), 2)  # both clumps left too (HDEM_PIECE_CLUMP)
+        for k in ("time", "id", "kind", "balls"):
+            self.assertTrue(np.array_equal(rec[0][k], rec[1][k]), k)
+        self.assertLess(np.abs(rec[0]["mass"] - rec[1]["mass"]).max(), 1e-15)
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        self.assertLess(np.abs(h1["passed"] - h2["passed"]).max(), 1e-12 * h1["passed"].max())
+        # the books balance alike (a sum of terms of 1e-2 J: round-off of 1e-14 J)
+        self.assertLess(np.abs(h1["balance"] - h2["balance"]).max(), 1e-12)
+        with open(os.path.join(two, "summary.json")) as f:
+            res = json.load(f)["results"]
+        self.assertAlmostEqual(res["outflow.out.mass"]["value"], rec[0]["mass"].sum(), places=15)
+        self.assertEqual(res["outflow.out.count"]["value"], len(rec[0]["time"]))
+
     def test_refused_with_a_reason(self):
         tensile = self.write("tensile.yaml", test_mpi.FIBRE)
         r = test_mpi.run([tensile, "--out", os.path.join(self.tmp, "refused")], mpi=2)
@@ -312,12 +344,11 @@ class Domain(test_mpi.TmpDirCase):
         self.assertIn("machine tensile_tester does not declare that it can run over 2 MPI ranks",
                       r.stderr)
         self.assertIn("run it without mpirun", r.stderr)
-        outlet = self.write("outlet.yaml", SHEAR + "outlets: [{name: out, type: plane, "
-                            "point: [0, 0, 30 mm], normal: [0, 0, 1]}]\n")
+        ck = self.write("ck.yaml", SHEAR.replace("output: {", "output: {checkpoint_every: 100, "))
         lattice(os.path.join(self.tmp, "lattice.txt"))
-        r = test_mpi.run([outlet, "--out", os.path.join(self.tmp, "refused2")], mpi=2)
+        r = test_mpi.run([ck, "--out", os.path.join(self.tmp, "refused2")], mpi=2)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("does not support outlets yet", r.stderr)
+        self.assertIn("does not support checkpoints yet", r.stderr)
 
 
 if __name__ == "__main__":
