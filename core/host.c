@@ -10,8 +10,9 @@
 #include <string.h>
 
 #include "checkpoint.h"
-#include "domain.h"
 #include "cluster.h"
+#include "domain.h"
+#include "ranks.h"
 #include "region.h"
 #include "screen.h"
 #include "sweep.h"
@@ -584,6 +585,12 @@ place(HdemSim *sim, HdemPlace *spec)
   return HDEM_ERROR;
 }
 
+static void
+sum(HdemSim *sim, double *values, size_t n)
+{
+  if (sim->domain) hdem_mpi_reduce(values, (int)n, HDEM_MPI_SUM);
+}
+
 static int64_t
 clump_count(HdemSim *sim)
 {
@@ -804,6 +811,7 @@ static const HdemHost host_table = {
     .checkpoint_put = hdem_checkpoint_put,
     .checkpoint_count = hdem_checkpoint_count,
     .checkpoint_get = hdem_checkpoint_get,
+    .sum = sum,
 };
 
 const HdemHost *

@@ -299,6 +299,14 @@ sep_measure(Sep *self, HdemSim *sim)
     else
       self->above[g] += v.mass[i];
   }
+  if (SEP_HAVE(sum)) { /* over MPI ranks each saw its own balls (ABI 1.3) */
+    host->sum(sim, self->below, N_GROUP);
+    host->sum(sim, self->above, N_GROUP);
+    if (ncl > 0) {
+      host->sum(sim, self->cl_mass, (size_t)ncl);
+      host->sum(sim, self->cl_mz, (size_t)ncl);
+    }
+  }
   for (int l = 0; l < N_LABEL; l++) {
     const SepLabel *L = &self->label[l];
     int g = label_group[l];
@@ -973,6 +981,7 @@ static const HdemMachineClass sep_class = {
     .destroy = sep_destroy,
     .save = sep_save,
     .restore = sep_restore,
+    .flags = HDEM_MACHINE_DECOMPOSABLE, /* its sums of the balls go through host->sum */
 };
 
 static int

@@ -281,11 +281,11 @@ typedef struct HdemMachineClass {
 /* HdemMachineClass.flags (ABI 1.2) */
 enum {
   HDEM_MACHINE_STATELESS = 1u << 0, /* nothing to save: a checkpoint needs no hooks */
-  /* its hooks work on one rank's share of the balls (a domain decomposition,
-   * `mpirun -n N hempdem run`): after create they use only host functions that
-   * answer for all ranks (energies, counts, wall loads, the time), never
-   * ball_view or ball_index (a bit of the ABI 1.2 field; a host without
-   * decomposition ignores it) */
+  /* (ABI 1.3) its hooks work on one rank's share of the balls (one experiment
+   * over MPI ranks, `mpirun -n N hempdem run`): after create they use host
+   * functions that answer for all ranks (energies, counts, wall loads, the
+   * time), and what they add up themselves from ball_view (this rank's balls)
+   * they sum with host->sum, on every rank alike */
   HDEM_MACHINE_DECOMPOSABLE = 1u << 1
 };
 
@@ -793,6 +793,14 @@ struct HdemHost {
   int64_t (*checkpoint_count)(HdemSim *sim, const char *name);
   int (*checkpoint_get)(HdemSim *sim, const char *name, HdemCheckpointType type, size_t count,
                         void *data);
+
+  /* ---- ABI 1.3 (test host->struct_size > offsetof(HdemHost, fn) first) ---- */
+
+  /* replaces values[0..n) by their sums over the MPI ranks of a decomposed
+   * experiment (HDEM_MACHINE_DECOMPOSABLE): a machine that adds up its own
+   * view of the balls calls it on every rank alike; on one rank it does
+   * nothing */
+  void (*sum)(HdemSim *sim, double *values, size_t n);
 };
 
 #ifdef __cplusplus
