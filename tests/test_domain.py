@@ -337,6 +337,35 @@ class Domain(test_mpi.TmpDirCase):
         self.assertAlmostEqual(res["outflow.out.mass"]["value"], rec[0]["mass"].sum(), places=15)
         self.assertEqual(res["outflow.out.count"]["value"], len(rec[0]["time"]))
 
+    def test_separator_on_two_ranks(self):
+        """The vibratory separator of thesis chapter 6 (mixture 1, a quarter of its 20 g
+        feed, 712 balls as clumps and balls) on 2 ranks: it sums its view of the balls over
+        the ranks (host->sum), so the mass above and through the screen is the one-rank
+        mass to round-off while the feed falls onto the screen and starts to pass."""
+        with open(os.path.join(HERE, "..", "configs", "thesis", "ch6_separator.yaml")) as f:
+            text = f.read()
+        text = text[:text.index("sweep:")]
+        for a, b in (("mass_scale: 0.2", "mass_scale: 0.05"), ("settle_time: 0.2 s", "settle_time: 0.04 s"),
+                     ("  duration: 1.2 s", "  duration: 0.08 s"), ("history_every: 0.01 s", "history_every: 0.004 s"),
+                     ("report_times: [0.5 s, 1.0 s]", "report_times: [0.02 s, 0.04 s]")):
+            self.assertIn(a, text)
+            text = text.replace(a, b)
+        cfg = self.write("separator.yaml", text)
+        one, two = os.path.join(self.tmp, "sep1"), os.path.join(self.tmp, "sep2")
+        r = test_mpi.run([cfg, "--out", one])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.run_ranks(cfg, two, 2)
+        h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
+        self.assertGreater(h1["mass_passed"][-1], 0)  # some passed the screen
+        for k in ("mass_passed", "mass_on_screen", "domain.mass"):
+            self.assertLess(np.abs(h1[k] - h2[k]).max(), 1e-12 * np.abs(h1[k]).max(), k)
+        res = []
+        for d in (one, two):
+            with open(os.path.join(d, "summary.json")) as f:
+                res.append(json.load(f)["results"])
+        for k in ("mass_passed", "passed_fraction", "feed_mass"):
+            self.assertAlmostEqual(res[0][k]["value"], res[1][k]["value"], delta=1e-12 * res[0][k]["value"] + 1e-18)
+
     def test_refused_with_a_reason(self):
         tensile = self.write("tensile.yaml", test_mpi.FIBRE)
         r = test_mpi.run([tensile, "--out", os.path.join(self.tmp, "refused")], mpi=2)
