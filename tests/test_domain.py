@@ -19,6 +19,7 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+LIGHT = bool(os.environ.get("HEMPDEM_TEST_LIGHT"))  # the sanitizer build: shorter runs
 sys.path.insert(0, HERE)
 import test_mpi  # noqa: E402  (mpirun, its environment, the sanitizer's settings)
 
@@ -241,6 +242,7 @@ class Domain(test_mpi.TmpDirCase):
         for k in ("ek", "x5", "ebond"):
             self.assertLess(np.abs(h1[k] - h2[k]).max(), 1e-12 * np.abs(h1[k]).max(), k)
 
+    @unittest.skipIf(LIGHT, "a long pour's statistics: the normal build runs it")
     def test_settled_pour_same_statistics(self):
         """800 balls poured into a box and settled (0.2 s, 50k steps): the runs part by
         round-off within a few thousand steps, then agree as two pours do."""
@@ -346,7 +348,7 @@ class Domain(test_mpi.TmpDirCase):
             text = f.read()
         text = text[:text.index("sweep:")]
         for a, b in (("mass_scale: 0.2", "mass_scale: 0.05"), ("settle_time: 0.2 s", "settle_time: 0.04 s"),
-                     ("  duration: 1.2 s", "  duration: 0.08 s"), ("history_every: 0.01 s", "history_every: 0.004 s"),
+                     ("  duration: 1.2 s", "  duration: 0.05 s" if LIGHT else "  duration: 0.08 s"), ("history_every: 0.01 s", "history_every: 0.004 s"),
                      ("report_times: [0.5 s, 1.0 s]", "report_times: [0.02 s, 0.04 s]")):
             self.assertIn(a, text)
             text = text.replace(a, b)
@@ -356,7 +358,8 @@ class Domain(test_mpi.TmpDirCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.run_ranks(cfg, two, 2)
         h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
-        self.assertGreater(h1["mass_passed"][-1], 0)  # some passed the screen
+        if not LIGHT:
+            self.assertGreater(h1["mass_passed"][-1], 0)  # some passed the screen
         for k in ("mass_passed", "mass_on_screen", "domain.mass"):
             self.assertLess(np.abs(h1[k] - h2[k]).max(), 1e-12 * np.abs(h1[k]).max(), k)
         res = []
