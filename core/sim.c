@@ -626,6 +626,12 @@ gint64
 hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error)
 {
   const HdemMaterials *M = &sim->materials;
+  if (sim->domain) { /* the ghosts follow the own balls in the store (domain.h) */
+    g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                "ball_add: adding balls during a run over MPI ranks is not supported yet: run "
+                "this experiment without mpirun");
+    return -1;
+  }
   if (init->material < 0 || (gsize)init->material >= M->n) {
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                 "ball_add: material index %d does not exist", init->material);
