@@ -83,6 +83,7 @@ output: {history_every: 0.005 s, snapshot_every: 0.02 s}
 """
 
 
+RELEASE = "0.025 s" if LIGHT else "0.04 s"  # of the clumps, CLUMPS
 CLUMPS = GRAIN.format(0.3) + """name: clumps
 seed: 1
 bonds:
@@ -112,7 +113,7 @@ histories:
   - {name: bonds, quantity: bonds.count}
   - {name: fragments, quantity: fragments.count}
 output: {history_every: 0.002 s, snapshot_every: 0.01 s}
-"""
+""".replace("0.04 s", RELEASE).replace("0.05 s}", "0.03 s}" if LIGHT else "0.05 s}")
 
 
 def lattice(path):
@@ -195,7 +196,7 @@ class Domain(test_mpi.TmpDirCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         s1, h1 = snapshots(os.path.join(one, "results.h5")), histories(os.path.join(one, "results.h5"))
         self.assertEqual(len(s1), 5)
-        for ranks in (2, 4):
+        for ranks in (2,) if LIGHT else (2, 4):  # 4 ranks on 2 cores: slow under the sanitizers
             out = os.path.join(self.tmp, f"shear{ranks}")
             log = self.run_ranks(cfg, out, ranks)
             # balls did move between ranks at the rebuilds (the debug log counts them)
@@ -268,7 +269,7 @@ class Domain(test_mpi.TmpDirCase):
         with open(os.path.join(HERE, "configs", "checkpoint", "shear.yaml")) as f:
             cfg = f.read().replace(", checkpoint_every: 3000", "").replace(
                 "solver: {damping", "solver: {timestep: 1e-6 s, damping").replace(
-                "duration: 12 ms", "duration: 11 ms")
+                "duration: 12 ms", "duration: 6 ms" if LIGHT else "duration: 11 ms")
         path = self.write("shear_box.yaml", cfg)
         one, two = os.path.join(self.tmp, "box1"), os.path.join(self.tmp, "box2")
         for out, ranks in ((one, 0), (two, 2)):  # both end before shearing, as intended
@@ -277,7 +278,7 @@ class Domain(test_mpi.TmpDirCase):
             self.assertIn("before shearing", r.stderr)
         h1, h2 = histories(os.path.join(one, "results.h5")), histories(os.path.join(two, "results.h5"))
         self.assertTrue(np.array_equal(h1["stage"], h2["stage"]))
-        self.assertEqual(h2["stage"][-1], 2)  # fill -> settle -> consolidate
+        self.assertEqual(h2["stage"][-1], 1 if LIGHT else 2)  # fill -> settle (-> consolidate)
         # the first 1500 steps of the growing fill (measured 3e-15); the collisions of
         # the expansion amplify round-off 10x per 100 steps after that
         scale = np.abs(h1["ek"]).max()
@@ -302,7 +303,7 @@ class Domain(test_mpi.TmpDirCase):
             self.assertTrue(np.array_equal(h1[k], h2[k]), k)
         self.assertEqual(list(h2["clumps"][[0, -1]]), [2, 0])  # released
         self.assertGreater(h2["bonds"][-1], 100)
-        before = h1["t"] < 0.04
+        before = h1["t"] < float(RELEASE.split()[0])
         self.assertLess(np.abs(h1["ek"][before] - h2["ek"][before]).max(), 1e-12 * h1["ek"].max())
         s1, s2 = snapshots(os.path.join(one, "results.h5")), snapshots(os.path.join(two, "results.h5"))
         self.assertLess(np.abs(s1[3]["position"] - s2[3]["position"]).max(), 1e-12)  # 0.03 s
@@ -310,8 +311,9 @@ class Domain(test_mpi.TmpDirCase):
     def test_outlet_over_ranks(self):
         """The clumps and the balls they splash leave through an outlet plane: the same
         pieces at the same steps with the same masses as on one rank, counted once."""
-        cfg = self.write("outlet.yaml", CLUMPS.replace(" bond: core, release: 0.04 s,", "").replace(
-            "histories:", "outlets: [{name: out, type: plane, point: [30 mm, 0, 0], normal: [1, 0, 0]}]\n"
+        plane = "0" if LIGHT else "30 mm"  # the clumps reach it before the shorter run ends
+        cfg = self.write("outlet.yaml", CLUMPS.replace(f" bond: core, release: {RELEASE},", "").replace(
+            "histories:", f"outlets: [{{name: out, type: plane, point: [{plane}, 0, 0], normal: [1, 0, 0]}}]\n"
             "histories:\n  - {name: passed, quantity: outflow.out.mass}\n"
             "  - {name: balance, quantity: energy.balance}"))
         one, two = os.path.join(self.tmp, "outlet1"), os.path.join(self.tmp, "outlet2")
@@ -347,7 +349,7 @@ class Domain(test_mpi.TmpDirCase):
         with open(os.path.join(HERE, "..", "configs", "thesis", "ch6_separator.yaml")) as f:
             text = f.read()
         text = text[:text.index("sweep:")]
-        for a, b in (("mass_scale: 0.2", "mass_scale: 0.05"), ("settle_time: 0.2 s", "settle_time: 0.04 s"),
+        for a, b in (("mass_scale: 0.2", "mass_scale: 0.02" if LIGHT else "mass_scale: 0.05"), ("settle_time: 0.2 s", "settle_time: 0.04 s"),
                      ("  duration: 1.2 s", "  duration: 0.05 s" if LIGHT else "  duration: 0.08 s"), ("history_every: 0.01 s", "history_every: 0.004 s"),
                      ("report_times: [0.5 s, 1.0 s]", "report_times: [0.02 s, 0.04 s]")):
             self.assertIn(a, text)
