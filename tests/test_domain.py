@@ -61,6 +61,14 @@ output: {history_every: 50, snapshot_every: 0.5 ms}
 """
 
 
+def box_walls(x, y):
+    """A steel floor and four sides at +-x and +-y, as scene walls."""
+    sides = [(f"-{x}, 0", "1, 0"), (f"{x}, 0", "-1, 0"), (f"0, -{y}", "0, 1"), (f"0, {y}", "0, -1")]
+    return ("      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}\n"
+            + "".join(f"      - {{name: box, type: plane, point: [{p}, 0], normal: [{n}, 0], "
+                      "material: steel}\n" for p, n in sides))
+
+
 POUR = GRAIN.format(0.3) + """name: pour
 seed: 1
 solver: {timestep: 4e-6 s, damping: {local: 0.3}, gravity: [0, 0, -9.81 m/s^2], duration: 0.2 s}
@@ -68,19 +76,14 @@ machine:
   plugin: scene
   params:
     walls:
-      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
-      - {name: box, type: plane, point: [-12 mm, 0, 0], normal: [1, 0, 0], material: steel}
-      - {name: box, type: plane, point: [12 mm, 0, 0], normal: [-1, 0, 0], material: steel}
-      - {name: box, type: plane, point: [0, -12 mm, 0], normal: [0, 1, 0], material: steel}
-      - {name: box, type: plane, point: [0, 12 mm, 0], normal: [0, -1, 0], material: steel}
-    generate:
+WALLS_12    generate:
       - {region: {type: box, lo: [-12 mm, -12 mm, 0], hi: [12 mm, 12 mm, 80 mm]}, count: 800,
          radius: 1.2 mm, radius_max: 1.5 mm, material: grain}
 histories:
   - {name: ek, quantity: energy.kinetic}
   - {name: contacts, quantity: contacts.count}
 output: {history_every: 0.005 s, snapshot_every: 0.02 s}
-"""
+""".replace("WALLS_12", box_walls("12 mm", "12 mm"))
 
 
 RELEASE = "0.025 s" if LIGHT else "0.04 s"  # of the clumps, CLUMPS
@@ -94,12 +97,7 @@ machine:
   plugin: scene
   params:
     walls:
-      - {name: floor, type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
-      - {name: box, type: plane, point: [-40 mm, 0, 0], normal: [1, 0, 0], material: steel}
-      - {name: box, type: plane, point: [40 mm, 0, 0], normal: [-1, 0, 0], material: steel}
-      - {name: box, type: plane, point: [0, -12 mm, 0], normal: [0, 1, 0], material: steel}
-      - {name: box, type: plane, point: [0, 12 mm, 0], normal: [0, -1, 0], material: steel}
-    particles:
+WALLS_40    particles:
       - {template: stem, outer_diameter: 6 mm, wall_thickness: 2 mm, length: 8 mm, as: clump,
          bond: core, release: 0.04 s, material: grain, count: 2, velocity: [1.5 m/s, 0, 0],
          region: {type: box, lo: [-39 mm, -11 mm, 22 mm], hi: [-10 mm, 11 mm, 40 mm]}}
@@ -113,7 +111,7 @@ histories:
   - {name: bonds, quantity: bonds.count}
   - {name: fragments, quantity: fragments.count}
 output: {history_every: 0.002 s, snapshot_every: 0.01 s}
-""".replace("0.04 s", RELEASE).replace("0.05 s}", "0.03 s}" if LIGHT else "0.05 s}")
+""".replace("WALLS_40", box_walls("40 mm", "12 mm")).replace("0.04 s", RELEASE).replace("0.05 s}", "0.03 s}" if LIGHT else "0.05 s}")
 
 
 def lattice(path):
