@@ -1,5 +1,6 @@
 /* domain.h — one experiment over several MPI ranks by domain decomposition
- * (`mpirun -n N hempdem run experiment.yaml`, DESIGN 4 "Ranks").
+ * (`mpirun -n N hempdem run experiment.yaml`; docs/user-guide.md, "One
+ * experiment over MPI ranks").
  *
  * The balls are split into N slabs along the longest axis of the assembly,
  * cut at every full rebuild of the neighbour lists so that each rank owns
@@ -23,8 +24,8 @@
  * A piece beyond an outlet leaves from its rank; one bonded across ranks
  * waits until it is on one.
  *
- * Not supported yet (the run stops with an error at setup): checkpoints,
- * and machines that add balls during the run. */
+ * Not supported yet: checkpoints (refused at setup) and adding balls during
+ * the run (an error when it happens). */
 #pragma once
 
 #include <glib.h>
