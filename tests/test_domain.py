@@ -186,7 +186,7 @@ class Domain(test_mpi.TmpDirCase):
             self.assertEqual(json.load(f).get("ranks"), ranks if ranks > 1 else None)
         return r.stderr
 
-    def test_sheared_bed_on_1_2_4_ranks(self):
+    def test_sheared_bed_on_1_2_4_ranks(self):  # and on 2 ranks of 2 threads
         lattice(os.path.join(self.tmp, "lattice.txt"))
         cfg = self.write("shear.yaml", SHEAR)
         one = os.path.join(self.tmp, "shear1")
@@ -216,6 +216,17 @@ class Domain(test_mpi.TmpDirCase):
             # 2 ms: the round-off has grown in the sheared bed (measured 2e-11 m)
             self.assertLess(np.abs(s1[-1]["position"] - sn[-1]["position"]).max(), 1e-8)
             self.assertLess(np.abs(h1["ball40.z"] - hn["ball40.z"]).max(), 1e-8)
+        if not LIGHT:  # 2 ranks of 2 threads: the threads change no bit of the result
+            out = os.path.join(self.tmp, "shear2x2")
+            r = test_mpi.run([cfg, "--out", out], mpi=2,
+                             env={"HEMPDEM_THREADS": "2", "OMP_NUM_THREADS": "2"})
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "summary.json")) as f:
+                self.assertEqual(json.load(f)["threads"], 2)
+            s2 = snapshots(os.path.join(self.tmp, "shear2", "results.h5"))
+            for a, b in zip(s2, snapshots(os.path.join(out, "results.h5"))):
+                self.assertTrue(np.array_equal(a["position"], b["position"]))
+                self.assertTrue(np.array_equal(a["velocity"], b["velocity"]))
 
     def test_bond_across_ranks_breaks_once(self):
         cfg = self.write("fibre.yaml", fibre())
