@@ -13,16 +13,17 @@
 
 struct HdemDomain {
   int rank, size;
-  int axis;          /* the slabs are cut along x (0), y (1) or z (2) */
-  double *cut;       /* size + 1: rank r owns [cut[r], cut[r+1]) along the axis (m) */
-  double width;      /* ghost layer beyond a slab: the longest reach of a contact or bond (m) */
-  gint64 n_owned;    /* balls this rank owns (sim->balls.n outside the force phase) */
-  gint64 n_ghost;    /* ghosts after them, from rank 0 first */
-  gint64 n_total;    /* balls over all ranks */
-  GArray **send;     /* per rank: gint64 index of each own ball it holds as a ghost */
-  gint64 *recv;      /* size + 1: ghosts of rank r are n_owned + [recv[r], recv[r+1]) */
-  GHashTable *ghost; /* ball id -> ghost index (both as gint64 in a pointer) */
-  int64_t *built_id; /* ids of the store (own balls, ghosts) when the lists were built */
+  int axis;       /* the slabs are cut along x (0), y (1) or z (2) */
+  double *cut;    /* size + 1: rank r owns [cut[r], cut[r+1]) along the axis (m) */
+  double width;   /* ghost layer beyond a slab: the longest reach of a contact or bond (m) */
+  gint64 n_owned; /* balls this rank owns (sim->balls.n outside the force phase) */
+  gint64 n_ghost; /* ghosts after them, from rank 0 first */
+  gint64 n_total; /* balls over all ranks */
+  GArray **send;  /* per rank: gint64 index of each own ball it holds as a ghost */
+  GByteArray **xout, **xin; /* per rank: the ghost exchange's buffers, kept from step to step */
+  gint64 *recv;             /* size + 1: ghosts of rank r are n_owned + [recv[r], recv[r+1]) */
+  GHashTable *ghost;        /* ball id -> ghost index (both as gint64 in a pointer) */
+  int64_t *built_id;        /* ids of the store (own balls, ghosts) when the lists were built */
   gint64 n_built;
   gint64 owned_built;  /* own balls when the lists were built */
   gboolean replicated; /* every rank still holds every ball (before the first cut) */
@@ -145,6 +146,8 @@ hdem_domain_start(HdemSim *sim, GError **error)
   d->send = g_new(GArray *, d->size);
   for (int r = 0; r < d->size; r++) d->send[r] = g_array_new(FALSE, FALSE, sizeof(gint64));
   d->recv = g_new0(gint64, d->size + 1);
+  d->xout = buffers_new(d->size);
+  d->xin = buffers_new(d->size);
   d->ghost = g_hash_table_new(g_direct_hash, g_direct_equal);
   d->replicated = TRUE;
   d->axis = -1;
@@ -164,6 +167,8 @@ hdem_domain_free(HdemDomain *d)
   for (int r = 0; r < d->size; r++) g_array_free(d->send[r], TRUE);
   g_free(d->send);
   g_free(d->recv);
+  buffers_free(d->xout, d->size);
+  buffers_free(d->xin, d->size);
   g_free(d->cut);
   g_hash_table_destroy(d->ghost);
   g_free(d->built_id);
@@ -303,6 +308,18 @@ unpack_ball(HdemBalls *B, gint64 i, const BallRecord *r)
   B->doomed[i] = FALSE;
 }
 
+/* Bond k by its balls' ids, with its history. */
+static void
+pack_bond(GByteArray *out, const HdemSim *sim, gint64 k)
+{
+  const HdemBalls *B = &sim->balls;
+  const HdemBonds *Bd = &sim->bonds;
+  BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], Bd->status[k]};
+  g_byte_array_append(out, (const guint8 *)&h, sizeof h);
+  g_byte_array_append(out, (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
+                      (guint)(Bd->n_hist * sizeof(double)));
+}
+
 static void
 pack_history(GByteArray *out, int64_t a, int64_t b, const double *h, guint n)
 {
@@ -440,14 +457,11 @@ pack_outgoing(HdemSim *sim, const int *dest, Outgoing *o)
   /* every bond becomes a record: it leaves with its ball of lower id or stays */
   HdemBonds *Bd = &sim->bonds;
   for (gint64 k = 0; k < Bd->n; k++) {
-    BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], Bd->status[k]};
-    gint64 li = hdem_balls_index(B, MIN(h.a, h.b)); /* an own ball: its rank keeps the bond */
+    /* an own ball: its rank keeps the bond */
+    gint64 li = hdem_balls_index(B, MIN(B->id[Bd->i[k]], B->id[Bd->j[k]]));
     g_assert(li >= 0);
     if (dest[li] >= 0 && d->replicated) continue; /* before the first cut: its owner has it too */
-    GByteArray *out = dest[li] >= 0 ? o->bonds[dest[li]] : o->kept_bonds;
-    g_byte_array_append(out, (const guint8 *)&h, sizeof h);
-    g_byte_array_append(out, (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
-                        (guint)(Bd->n_hist * sizeof(double)));
+    pack_bond(dest[li] >= 0 ? o->bonds[dest[li]] : o->kept_bonds, sim, k);
   }
   Bd->n = 0;
   Bd->dirty = TRUE;
@@ -765,15 +779,18 @@ debug_check(HdemSim *sim, GError **error)
  * recv[r] + k here. `pack` fills `width` doubles of a ball; `unpack` takes
  * them for a ghost (forward) or adds them to an own ball (reverse). */
 typedef void (*GhostFn)(HdemSim *sim, gint64 i, double *v, void *data);
+enum { GHOST_WIDTH = 11 }; /* the most doubles a ghost exchange moves per ball */
 
 static void
 ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn unpack, void *data)
 {
   HdemDomain *d = sim->domain;
   int n = d->size;
-  GByteArray **out = buffers_new(n), **in = buffers_new(n);
-  double *v = g_new(double, width);
+  GByteArray **out = d->xout, **in = d->xin;
+  double v[GHOST_WIDTH];
+  g_assert(width <= GHOST_WIDTH);
   for (int r = 0; r < n; r++) {
+    g_byte_array_set_size(out[r], 0);
     gint64 sends = (gint64)d->send[r]->len, ghosts = d->recv[r + 1] - d->recv[r];
     gint64 k_out = reverse ? ghosts : sends, k_in = reverse ? sends : ghosts;
     for (gint64 k = 0; k < k_out; k++) {
@@ -793,9 +810,6 @@ ghost_exchange(HdemSim *sim, gboolean reverse, int width, GhostFn pack, GhostFn 
              data);
     }
   }
-  g_free(v);
-  buffers_free(out, n);
-  buffers_free(in, n);
 }
 
 /* Position, velocity, spin; and radius and mass while balls grow. */
@@ -929,14 +943,8 @@ hdem_domain_gather_begin(HdemSim *sim)
   int n = d->size;
   GByteArray **out = buffers_new(n), **in = buffers_new(n);
   for (gint64 i = 0; i < B->n; i++) pack_ball(out[0], sim, i, FALSE);
-  gsize brec = sizeof(BondHead) + Bd->n_hist * sizeof(double);
   GByteArray **bout = buffers_new(n), **bin = buffers_new(n);
-  for (gint64 k = 0; k < Bd->n; k++) {
-    BondHead h = {B->id[Bd->i[k]], B->id[Bd->j[k]], Bd->type[k], 0};
-    g_byte_array_append(bout[0], (const guint8 *)&h, sizeof h);
-    g_byte_array_append(bout[0], (const guint8 *)(Bd->hist + (gsize)k * Bd->n_hist),
-                        (guint)(Bd->n_hist * sizeof(double)));
-  }
+  for (gint64 k = 0; k < Bd->n; k++) pack_bond(bout[0], sim, k);
   /* the pieces that left through outlets */
   GByteArray **oout = buffers_new(n), **oin = buffers_new(n);
   g_byte_array_append(oout[0], (const guint8 *)sim->outflow->data,
@@ -985,16 +993,10 @@ hdem_domain_gather_begin(HdemSim *sim)
       g_array_append_vals(Bd->break_hist, v + 5, Bd->n_hist);
     }
     g_byte_array_unref(breaks);
-    for (int r = 0; r < n; r++) {
-      for (gsize off = 0; off + brec <= bin[r]->len; off += brec) {
-        BondHead h;
-        memcpy(&h, bin[r]->data + off, sizeof h);
-        gint64 k =
-            hdem_bonds_add(Bd, hdem_balls_index(B, h.a), hdem_balls_index(B, h.b), (gint16)h.type);
-        memcpy(Bd->hist + (gsize)k * Bd->n_hist, bin[r]->data + off + sizeof h,
-               Bd->n_hist * sizeof(double));
-      }
-    }
+    GByteArray *bonds = g_byte_array_new();
+    concat(bonds, bin, n);
+    add_bonds(sim, bonds, NULL); /* every ball is here: it cannot fail */
+    g_byte_array_unref(bonds);
     Bd->installed = d->installed0 + (gint64)totals[1];
     d->saved_outflow = sim->outflow;
     sim->outflow = g_array_new(FALSE, FALSE, sizeof(HdemOutflowRecord));
