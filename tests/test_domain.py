@@ -183,7 +183,12 @@ class Domain(test_mpi.TmpDirCase):
         r = test_mpi.run([cfg, "--out", out], mpi=ranks, env=env)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         with open(os.path.join(out, "summary.json")) as f:
-            self.assertEqual(json.load(f).get("ranks"), ranks if ranks > 1 else None)
+            summary = json.load(f)
+        self.assertEqual(summary.get("ranks"), ranks)
+        # rank 0 sent its ghosts' motion every step: at least one exchange per step
+        comm = summary["rank0_communication"]
+        self.assertGreaterEqual(comm["collective_calls"], summary["steps"])
+        self.assertGreater(comm["bytes_sent"], 0)
         return r.stderr
 
     def test_sheared_bed_on_1_2_4_ranks(self):  # and on 2 ranks of 2 threads
