@@ -88,6 +88,7 @@ tree_plugins = [] # every plugin of this tree, for the tests that load them
 subdir('contact_models')
 subdir('machines')
 subdir('tests')
+subdir('bench')
 subdir('docs') # hempdem.1, the config-reference target
 
 pkg = import('pkgconfig')
