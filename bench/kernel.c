@@ -81,7 +81,7 @@ main(int argc, char **argv)
   /* the pool: geometry of touching pairs in a settled bed */
   GRand *rng = g_rand_new_with_seed(1);
   enum { NX, NY, NZ, OV, VX, VY, VZ, WX, WY, WZ, NCOL };
-  double *pool = g_new(double, (gsize)NCOL * POOL);
+  double *pool = g_new(double, (gsize)NCOL *POOL);
   for (gsize k = 0; k < POOL; k++) {
     double z = g_rand_double_range(rng, -1, 1), phi = g_rand_double_range(rng, 0, 2 * G_PI);
     double s = sqrt(1 - z * z);
