@@ -36,7 +36,12 @@ if get_option('fuzz')
 endif
 # for every target, plugins included; no feature macros here: plugins are strict ISO C
 # with the ABI header (core_c_args adds what the core needs)
-add_project_arguments('-fno-math-errno', '-Wno-missing-field-initializers', language : 'c')
+# -fno-math-errno and -fno-trapping-math change no value (no FMA contraction in ISO C,
+# no reassociation): sqrt needs no errno call, and a select over a division
+# (x > 0 ? 1 / x : 0) can run in every vector lane (the pair geometry in forces.c,
+# docs/performance.md)
+add_project_arguments('-fno-math-errno', '-fno-trapping-math', '-Wno-missing-field-initializers',
+  language : 'c')
 # the core's own (POSIX and GNU extensions), also for the tests and tools built on it
 core_c_args = ['-D_GNU_SOURCE']
 

@@ -323,13 +323,18 @@ ensure_slots(double **slots, gint64 *cap, gint64 need)
 }
 
 static void
-note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
+note_ratio(HdemSim *sim, ForceSums *sums, double ratio)
 {
-  double ratio = overlap / rmin;
   sums->contacts++;
   if (ratio > sums->max_ratio) sums->max_ratio = ratio;
   sums->sum_ratio += ratio;
   if (ratio > sim->max_overlap_warn) sums->over++;
+}
+
+static void
+note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
+{
+  note_ratio(sim, sums, overlap / rmin);
 }
 
 /* Refreshes the packed records of balls lo .. hi-1. The mass a model sees:
@@ -450,16 +455,84 @@ init_rows(HdemSim *sim, gint64 r0, gint64 r1)
 /* Entries per sweep of the first pass of pairs_phase. */
 enum { SWEEP = 256 };
 
+/* The packed records as flat arrays of doubles, for loops the compiler
+ * vectorises with gathers: HOT_POS per ball (x, y, z, r), HOT per ball
+ * (v[3], m, w[3], material and clump). */
+enum { HOT_POS = sizeof(HdemHotPos) / sizeof(double), HOT = sizeof(HdemHot) / sizeof(double) };
+G_STATIC_ASSERT(sizeof(HdemHotPos) == 4 * sizeof(double) && sizeof(HdemHot) == 8 * sizeof(double));
+
+/* The geometry of n touching pairs (balls ti[c], tj[c]) into a model's batch
+ * from slot `at` on, and their overlap / smaller radius into ratio[]: one
+ * loop without branches over the flat records, which the compiler
+ * vectorises (gathers, and the square roots and divisions four or eight at
+ * a time instead of one long dependency chain per pair). The expressions
+ * are pair_kinematics's, operation for operation, so the values are the
+ * same bits. Ball indices are int32 as in the lists (4 i fits for fewer
+ * than 5e8 balls). */
+HDEM_HOT static void __attribute__((noinline))
+pair_geometry(const double *restrict P, const double *restrict H, const int32_t *restrict ti,
+              const int32_t *restrict tj, gsize n, double *restrict nx, double *restrict ny,
+              double *restrict nz, double *restrict ov, double *restrict li_, double *restrict lj_,
+              double *restrict vx, double *restrict vy, double *restrict vz, double *restrict wx,
+              double *restrict wy, double *restrict wz, double *restrict ri_, double *restrict rj_,
+              double *restrict mi_, double *restrict mj_, double *restrict ratio)
+{
+  /* the arrays come as restrict parameters: GCC 12 gathers only then */
+  for (gsize c = 0; c < n; c++) {
+    int32_t i = ti[c], j = tj[c];
+    double dx = P[HOT_POS * j] - P[HOT_POS * i], dy = P[HOT_POS * j + 1] - P[HOT_POS * i + 1],
+           dz = P[HOT_POS * j + 2] - P[HOT_POS * i + 2];
+    double ri = P[HOT_POS * i + 3], rj = P[HOT_POS * j + 3];
+    double d = sqrt(dx * dx + dy * dy + dz * dz);
+    /* 1 / d, and 0 for coincident centres, whose normal is then +z (a
+     * select: with -fno-trapping-math the division runs in every lane) */
+    double inv = 1.0 / d;
+    inv = d > 0.0 ? inv : 0.0;
+    double ez = dz * inv;
+    double ex = dx * inv, ey = dy * inv;
+    ez = d == 0.0 ? 1.0 : ez;
+    double overlap = ri + rj - d;
+    double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+    /* H: v at 0, m at 3, w at 4 (an index, not a pointer per ball: GCC 12 gathers only then) */
+    double wsx = li * H[HOT * i + 4] + lj * H[HOT * j + 4],
+           wsy = li * H[HOT * i + 5] + lj * H[HOT * j + 5],
+           wsz = li * H[HOT * i + 6] + lj * H[HOT * j + 6];
+    nx[c] = ex, ny[c] = ey, nz[c] = ez;
+    ov[c] = overlap, li_[c] = li, lj_[c] = lj;
+    vx[c] = H[HOT * i + 0] - H[HOT * j + 0] + wsy * ez - wsz * ey;
+    vy[c] = H[HOT * i + 1] - H[HOT * j + 1] + wsz * ex - wsx * ez;
+    vz[c] = H[HOT * i + 2] - H[HOT * j + 2] + wsx * ey - wsy * ex;
+    wx[c] = H[HOT * i + 4] - H[HOT * j + 4], wy[c] = H[HOT * i + 5] - H[HOT * j + 5],
+    wz[c] = H[HOT * i + 6] - H[HOT * j + 6];
+    ri_[c] = ri, rj_[c] = rj;
+    mi_[c] = H[HOT * i + 3], mj_[c] = H[HOT * j + 3];
+    double rmin = ri < rj ? ri : rj;
+    ratio[c] = overlap / rmin;
+  }
+}
+
+static inline void
+batch_geometry(HdemBatchBuf *bb, gsize at, const double *P, const double *H, const int32_t *ti,
+               const int32_t *tj, gsize n, double *ratio)
+{
+  pair_geometry(P, H, ti, tj, n, bb->nx + at, bb->ny + at, bb->nz + at, bb->overlap + at,
+                bb->li + at, bb->lj + at, bb->vx + at, bb->vy + at, bb->vz + at, bb->wx + at,
+                bb->wy + at, bb->wz + at, bb->ri + at, bb->rj + at, bb->mass_i + at,
+                bb->mass_j + at, ratio);
+}
+
 /* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches. Two
  * passes over each sweep of entries: the first only tests which pairs touch,
  * without a branch, so the loads of the partners' records overlap instead of
- * waiting behind a mispredicted jump; the second evaluates the touching ones
- * in entry order. */
+ * waiting behind a mispredicted jump; the second looks up each touching
+ * pair's model and hands runs of pairs of one model to batch_geometry, in
+ * entry order. */
 HDEM_HOT static void
 pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
 {
   const HdemHotPos *pos = sim->work.hot_pos;
   const HdemHot *hot = sim->work.hot;
+  const double *P = (const double *)pos, *H = (const double *)hot;
   gboolean clumps = sim->clumps.n > 0;
   HdemPairList *L = &sim->nb.pairs;
   Target t = pair_target(sim);
@@ -467,13 +540,16 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
   const HdemModelTables *tables = &sim->model_tables;
   if (!pass->stiffness) init_rows(sim, r0, r1);
   gint64 touch[SWEEP], gone[SWEEP];
+  int32_t ti[SWEEP], tj[SWEEP], tpair[SWEEP]; /* the balls and material pair of touch[] */
+  gint16 tmodel[SWEEP];
+  double ratio[SWEEP];
   for (gint64 k0 = L->start[r0]; k0 < L->start[r1]; k0 += SWEEP) {
     gint64 k1 = MIN(k0 + SWEEP, L->start[r1]);
     gsize nt = 0, ng = 0;
     for (gint64 k = k0; k < k1; k++) {
       /* the partners are scattered in memory: fetch a few entries ahead */
       if (k + 16 < L->n) __builtin_prefetch(&pos[L->j[k + 16]]);
-      gint64 i = L->i[k], j = L->j[k];
+      int32_t i = L->i[k], j = L->j[k];
       const HdemHotPos *a = &pos[i], *b = &pos[j];
       __builtin_prefetch(&hot[j]); /* the second pass reads it if they touch */
       double dx = b->x[0] - a->x[0], dy = b->x[1] - a->x[1], dz = b->x[2] - a->x[2];
@@ -481,23 +557,19 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       gboolean hit = dx * dx + dy * dy + dz * dz < rs * rs;
       /* members of one clump do not interact */
       if (clumps) hit &= !(hot[i].clump >= 0 && hot[i].clump == hot[j].clump);
-      touch[nt] = k, nt += hit;
+      touch[nt] = k, ti[nt] = i, tj[nt] = j, nt += hit;
       gone[ng] = k, ng += (!hit) & L->touching[k];
     }
     if (!pass->stiffness)
-      for (gsize g = 0; g < ng; g++) {
-        gint64 k = gone[g];
+      for (gsize c = 0; c < ng; c++) {
+        gint64 k = gone[c];
         L->touching[k] = 0;
         for (guint f = 0; f < L->n_hist; f++) L->hist[(gsize)k * L->n_hist + f] = 0.0;
       }
+    /* the model of each touching pair; those no model takes drop out */
+    gsize nk = 0;
     for (gsize c = 0; c < nt; c++) {
-      gint64 k = touch[c];
-      gint64 i = L->i[k], j = L->j[k];
-      const HdemHot *a = &hot[i], *b = &hot[j];
-      double dx = pos[j].x[0] - pos[i].x[0], dy = pos[j].x[1] - pos[i].x[1],
-             dz = pos[j].x[2] - pos[i].x[2];
-      double ri = pos[i].r, rj = pos[j].r;
-      double d2 = dx * dx + dy * dy + dz * dz;
+      const HdemHot *a = &hot[ti[c]], *b = &hot[tj[c]];
       gint32 pair;
       gint16 model = hdem_models_ball(tables, a->material, b->material, &pair);
       if (model < 0) {
@@ -507,19 +579,30 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
         sums->unmodelled_b = b->material;
         continue;
       }
-      if (!pass->stiffness) L->touching[k] = 1;
-      double d = sqrt(d2);
-      double inv = d > 0.0 ? 1.0 / d : 0.0;
-      double n[3] = {dx * inv, dy * inv, dz * inv};
-      if (d == 0.0) n[2] = 1.0; /* coincident centres: any direction, but a fixed one */
-      double overlap, li, lj, v[3], w[3];
-      pair_kinematics(a, b, ri, rj, n, d, &overlap, &li, &lj, v, w);
+      if (!pass->stiffness) L->touching[touch[c]] = 1;
+      touch[nk] = touch[c], ti[nk] = ti[c], tj[nk] = tj[c];
+      tpair[nk] = pair, tmodel[nk] = model, nk++;
+    }
+    /* runs of one model that fit in its batch */
+    for (gsize c0 = 0, c1; c0 < nk; c0 = c1) {
+      gint16 model = tmodel[c0];
       HdemBatchBuf *bb = thread_batch(sim, tid, model);
-      batch_push(bb, &t, k, pair, n, overlap, v, w, ri, rj, a->m, b->m, li, lj);
-      if (!pass->stiffness) {
-        note_overlap(sim, sums, overlap, MIN(ri, rj));
-        sums->pair_contacts++;
+      gsize at = bb->b.n, room = HDEM_BATCH - at;
+      for (c1 = c0 + 1; c1 < nk && c1 - c0 < room && tmodel[c1] == model; c1++) {
       }
+      batch_geometry(bb, at, P, H, ti + c0, tj + c0, c1 - c0, ratio);
+      for (gsize c = c0; c < c1; c++) {
+        gsize s = at + (c - c0);
+        gint64 k = touch[c];
+        bb->entry[s] = k;
+        bb->pair[s] = tpair[c];
+        for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][s] = L->hist[k * L->n_hist + f];
+        if (!pass->stiffness) {
+          note_ratio(sim, sums, ratio[c - c0]);
+          sums->pair_contacts++;
+        }
+      }
+      bb->b.n = at + (c1 - c0);
       if (bb->b.n == HDEM_BATCH)
         batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
     }

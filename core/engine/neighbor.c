@@ -43,6 +43,35 @@ hdem_neighbor_clear(HdemNeighbor *nb)
   memset(nb, 0, sizeof *nb);
 }
 
+/* The largest distance a ball has moved from `from` plus the growth of its
+ * radius beyond `r0` (m). Blocks of balls: the distances in a loop the
+ * compiler vectorises (square roots four or eight at a time), their
+ * maximum in a plain one. */
+enum { MOVED_BLOCK = 512 };
+
+HDEM_HOT static double
+max_moved(const HdemBalls *b, const double (*from)[3], const double *r0, int threads)
+{
+  double m = 0.0;
+  gint64 blocks = (b->n + MOVED_BLOCK - 1) / MOVED_BLOCK;
+#pragma omp parallel for schedule(static) reduction(max                                            \
+                                                    : m)                                           \
+    num_threads(threads) if (threads > 1 && b->n > 4096)
+  for (gint64 k = 0; k < blocks; k++) {
+    double d[MOVED_BLOCK];
+    gint64 lo = k * MOVED_BLOCK, n = MIN(MOVED_BLOCK, b->n - lo);
+    const double(*x)[3] = b->x + lo, (*x0)[3] = from + lo;
+    const double *r = b->radius + lo, *rr = r0 + lo;
+    for (gint64 c = 0; c < n; c++) {
+      double grown = MAX(0.0, r[c] - rr[c]);
+      double dx = x[c][0] - x0[c][0], dy = x[c][1] - x0[c][1], dz = x[c][2] - x0[c][2];
+      d[c] = sqrt(dx * dx + dy * dy + dz * dz) + grown;
+    }
+    for (gint64 c = 0; c < n; c++) m = MAX(m, d[c]);
+  }
+  return m;
+}
+
 HdemRebuild
 hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const HdemWalls *w)
 {
@@ -52,24 +81,10 @@ hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const Hd
   double moved = 0.0; /* m: the largest body displacement since the ball-wall build */
   for (guint k = 0; k < w->bodies->len; k++)
     moved = MAX(moved, hdem_walls_body(w, (gint32)k)->moved);
-  double max_ball = 0.0, max_wall = 0.0; /* since the full / the ball-wall build (m) */
-#pragma omp parallel for schedule(static) reduction(max                                            \
-                                                    : max_ball, max_wall)                          \
-    num_threads(nb->threads) if (nb->threads > 1 && b->n > 4096)
-  for (gint64 i = 0; i < b->n; i++) {
-    double grown = MAX(0.0, b->radius[i] - nb->r0[i]);
-    double dx = b->x[i][0] - nb->x0[i][0];
-    double dy = b->x[i][1] - nb->x0[i][1];
-    double dz = b->x[i][2] - nb->x0[i][2];
-    max_ball = MAX(max_ball, sqrt(dx * dx + dy * dy + dz * dz) + grown);
-    if (moved == 0.0) continue;
-    dx = b->x[i][0] - nb->xw[i][0];
-    dy = b->x[i][1] - nb->xw[i][1];
-    dz = b->x[i][2] - nb->xw[i][2];
-    max_wall = MAX(max_wall, sqrt(dx * dx + dy * dy + dz * dz) + grown);
-  }
-  if (2.0 * max_ball > nb->skin) return HDEM_REBUILD_ALL;
-  return max_wall + moved > nb->skin ? HDEM_REBUILD_WALLS : HDEM_REBUILD_NONE;
+  if (2.0 * max_moved(b, nb->x0, nb->r0, nb->threads) > nb->skin) return HDEM_REBUILD_ALL;
+  if (moved == 0.0) return HDEM_REBUILD_NONE;
+  return max_moved(b, nb->xw, nb->r0, nb->threads) + moved > nb->skin ? HDEM_REBUILD_WALLS
+                                                                      : HDEM_REBUILD_NONE;
 }
 
 /* Rows are sorted: a binary search. */
