@@ -28,6 +28,7 @@ core_sources = files(
   'engine/order.c',
   'engine/outflow.c',
   'engine/quantities.c',
+  'engine/rebuild.c',
   'engine/region.c',
   'engine/sim.c',
   'engine/wallindex.c',

@@ -2,6 +2,7 @@
 #include "engine/domain.h"
 
 #include "engine/order.h"
+#include "engine/rebuild.h"
 #include "engine/sim.h"
 #include "parallel/ranks.h"
 
@@ -23,16 +24,14 @@ struct HdemDomain {
   GByteArray **xout, **xin; /* per rank: the ghost exchange's buffers, kept from step to step */
   gint64 *recv;             /* size + 1: ghosts of rank r are n_owned + [recv[r], recv[r+1]) */
   GHashTable *ghost;        /* ball id -> ghost index (both as gint64 in a pointer) */
-  int64_t *built_id;        /* ids of the store (own balls, ghosts) when the lists were built */
-  gint64 n_built;
-  gint64 owned_built;  /* own balls when the lists were built */
-  gboolean replicated; /* every rank still holds every ball (before the first cut) */
-  gboolean debug;      /* HEMPDEM_DEBUG_DOMAIN: check the global counts every step */
-  gint64 checked;      /* balls over all ranks at the last check, -1 before the first */
-  gint64 removed;      /* own balls removed since the last check */
-  GArray *clump_id;    /* int64_t per own clump: its index when the experiment was built */
-  gint64 clumps_total; /* clumps over all ranks when rank 0 gathered */
-  gint64 installed0;   /* bonds installed before the first cut (each rank counts its own since) */
+  gint64 owned_built;       /* own balls when the lists were built (their ids: nb.built_id) */
+  gboolean replicated;      /* every rank still holds every ball (before the first cut) */
+  gboolean debug;           /* HEMPDEM_DEBUG_DOMAIN: check the global counts every step */
+  gint64 checked;           /* balls over all ranks at the last check, -1 before the first */
+  gint64 removed;           /* own balls removed since the last check */
+  GArray *clump_id;         /* int64_t per own clump: its index when the experiment was built */
+  gint64 clumps_total;      /* clumps over all ranks when rank 0 gathered */
+  gint64 installed0; /* bonds installed before the first cut (each rank counts its own since) */
   /* what rank 0 set aside while the gathered balls are in the store */
   HdemBalls saved_balls;
   HdemBonds saved_bonds;
@@ -171,7 +170,6 @@ hdem_domain_free(HdemDomain *d)
   buffers_free(d->xin, d->size);
   g_free(d->cut);
   g_hash_table_destroy(d->ghost);
-  g_free(d->built_id);
   g_array_free(d->clump_id, TRUE);
   g_free(d);
 }
@@ -439,17 +437,18 @@ pack_outgoing(HdemSim *sim, const int *dest, Outgoing *o)
     }
   if (!d->replicated) {
     /* a touching pair goes with its ball of lower id, which evaluates it */
+    const int64_t *built_id = sim->nb.built_id; /* the lists' balls by id */
     const HdemPairList *P = &sim->nb.pairs;
-    for (gint64 k = 0; k < P->n && d->built_id; k++) {
+    for (gint64 k = 0; k < P->n && built_id; k++) {
       if (!P->touching[k]) continue;
-      int64_t a = d->built_id[P->i[k]], b = d->built_id[P->j[k]];
+      int64_t a = built_id[P->i[k]], b = built_id[P->j[k]];
       int r = leaving(sim, dest, MIN(a, b));
       if (r >= 0) pack_history(o->pairs[r], a, b, P->hist + (gsize)k * P->n_hist, P->n_hist);
     }
     const HdemPairList *W = &sim->nb.walls;
-    for (gint64 k = 0; k < W->n && d->built_id; k++) {
+    for (gint64 k = 0; k < W->n && built_id; k++) {
       if (!W->touching[k]) continue;
-      int64_t a = d->built_id[W->i[k]];
+      int64_t a = built_id[W->i[k]];
       int r = leaving(sim, dest, a);
       if (r >= 0) pack_history(o->walls[r], a, W->j[k], W->hist + (gsize)k * W->n_hist, W->n_hist);
     }
@@ -585,8 +584,7 @@ rebuild(HdemSim *sim, GError **error)
   add_clumps(sim, in_clumps);
   buffers_free(out_clumps, n);
   buffers_free(in_clumps, n);
-  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0)
-    g_free(hdem_sim_sort_balls(sim));
+  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) hdem_sim_sort_balls(sim);
   d->n_owned = B->n;
   gint64 moved = 0; /* balls that arrived here */
   for (int r = 0; r < n; r++) moved += (gint64)(in_balls[r]->len / sizeof(BallRecord));
@@ -629,14 +627,9 @@ rebuild(HdemSim *sim, GError **error)
 
   /* the lists over own balls and ghosts, histories by id */
   B->n = d->n_owned + d->n_ghost;
-  gint64 *map = NULL; /* NULL at the first build: there is no old list */
-  if (d->built_id) {
-    map = g_new(gint64, MAX(d->n_built, 1));
-    for (gint64 k = 0; k < d->n_built; k++) map[k] = local_index(sim, d->built_id[k]);
-  }
   sim->nb.ghosts_from = d->n_owned;
   if (ok) {
-    hdem_neighbor_build(&sim->nb, B, &sim->walls, map, hdem_models_pair_flip, sim);
+    hdem_sim_rebuild_lists(sim, local_index);
     GByteArray *h = g_byte_array_new();
     concat(h, in_pairs, n);
     restore_histories(sim, h, FALSE);
@@ -645,12 +638,7 @@ rebuild(HdemSim *sim, GError **error)
     restore_histories(sim, h, TRUE);
     g_byte_array_unref(h);
   }
-  g_free(map);
-  g_clear_pointer(&sim->remap, g_free);
   sim->nb.n0 = d->n_owned; /* the rebuild test looks at the own balls only */
-  d->built_id = g_renew(int64_t, d->built_id, MAX(B->n, 1));
-  if (B->n > 0) memcpy(d->built_id, B->id, sizeof(int64_t) * (gsize)B->n);
-  d->n_built = B->n;
   d->owned_built = d->n_owned;
   if (d->replicated) d->installed0 = sim->bonds.installed;
   d->replicated = FALSE;
@@ -877,7 +865,7 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
 {
   HdemDomain *d = sim->domain;
   HdemBalls *B = &sim->balls;
-  double need = d->built_id == NULL || B->n != d->owned_built ||
+  double need = sim->nb.builds == 0 || B->n != d->owned_built ||
                 hdem_neighbor_needs_rebuild(&sim->nb, B, &sim->walls) != HDEM_REBUILD_NONE;
   hdem_mpi_reduce(&need, 1, HDEM_MPI_MAX);
   int rebuilt = need > 0;

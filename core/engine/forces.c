@@ -13,6 +13,7 @@
 #include "engine/domain.h"
 #include "engine/geometry.h"
 #include "engine/order.h"
+#include "engine/rebuild.h"
 #include "parallel/ranks.h"
 #include "parallel/threads.h"
 #include "plugin/crash.h"
@@ -242,73 +243,22 @@ prepare_models(HdemSim *sim, GError **error)
   return FALSE;
 }
 
-/* The contact history of an imported state (sim->pending_history) into the
- * entries of the lists just built: pairs found by their balls' ids (the
- * fields that flip negated when the new list orders the pair the other way),
- * ball-wall entries by ball id and primitive. Entries whose pair the lists do
- * not hold (no longer within the skin) are dropped. */
-static void
-install_pending_history(HdemSim *sim)
-{
-  HdemPendingHistory *p = sim->pending_history;
-  HdemPairList *P = &sim->nb.pairs, *W = &sim->nb.walls;
-  gint64 found = 0;
-  const gint64 *ids = (const gint64 *)p->pair_ids->data;
-  for (guint e = 0; e < p->pair_ids->len / 2; e++) {
-    gint64 a = hdem_sim_ball_index(sim, ids[2 * e]), b = hdem_sim_ball_index(sim, ids[2 * e + 1]);
-    if (a < 0 || b < 0 || a == b || MAX(a, b) >= P->n_rows) continue;
-    gint64 row = MIN(a, b), k = hdem_pairlist_find(P, row, (int32_t)MAX(a, b));
-    if (k < 0) continue;
-    const double *h = &g_array_index(p->pair_hist, double, (gsize)e * p->n_pair);
-    const gboolean *flip = a > b ? hdem_models_pair_flip(sim, row, MAX(a, b)) : NULL;
-    for (guint f = 0; f < P->n_hist && f < p->n_pair; f++)
-      P->hist[(gsize)k * P->n_hist + f] = flip && flip[f] ? -h[f] : h[f];
-    P->touching[k] = 1;
-    found++;
-  }
-  ids = (const gint64 *)p->wall_ids->data;
-  for (guint e = 0; e < p->wall_ids->len / 2; e++) {
-    gint64 i = hdem_sim_ball_index(sim, ids[2 * e]);
-    if (i < 0 || i >= W->n_rows) continue;
-    gint64 k = hdem_pairlist_find(W, i, (int32_t)ids[2 * e + 1]);
-    if (k < 0) continue;
-    const double *h = &g_array_index(p->wall_hist, double, (gsize)e * p->n_wall);
-    for (guint f = 0; f < W->n_hist && f < p->n_wall; f++) W->hist[(gsize)k * W->n_hist + f] = h[f];
-    W->touching[k] = 1;
-    found++;
-  }
-  if (found < (gint64)(p->pair_ids->len + p->wall_ids->len) / 2)
-    hdem_sim_warn(sim,
-                  "import: %" G_GINT64_FORMAT " of %u saved contacts carried their history; "
-                  "the others are no longer neighbours",
-                  found, (p->pair_ids->len + p->wall_ids->len) / 2);
-  hdem_pending_history_free(p);
-  sim->pending_history = NULL;
-}
-
-/* Rebuilds the neighbour lists when the skin is used up. */
+/* Rebuilds the neighbour lists when the skin is used up: the ball-wall list
+ * alone when only a wall body moved far enough and the balls are those of
+ * the last rebuild at the same indices (a removal since must rebuild the
+ * pair list too), both lists otherwise, after a Morton sort every
+ * sort_every rebuilds. */
 static gboolean
 neighbor_update(HdemSim *sim)
 {
   HdemRebuild need = hdem_neighbor_needs_rebuild(&sim->nb, &sim->balls, &sim->walls);
   if (need == HDEM_REBUILD_NONE) return FALSE;
-  if (need == HDEM_REBUILD_WALLS && !sim->remap) {
+  if (need == HDEM_REBUILD_WALLS && hdem_neighbor_same_balls(&sim->nb, &sim->balls)) {
     hdem_neighbor_build_walls(&sim->nb, &sim->balls, &sim->walls);
     return FALSE; /* the pair list, and so the time step's basis, is unchanged */
   }
-  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) {
-    gint64 *perm = hdem_sim_sort_balls(sim);
-    if (perm && sim->remap) { /* old list -> after removals -> after sorting */
-      for (gint64 k = 0; k < sim->nb.n0; k++)
-        if (sim->remap[k] >= 0) sim->remap[k] = perm[sim->remap[k]];
-      g_free(perm);
-    } else if (perm) {
-      sim->remap = perm;
-    }
-  }
-  hdem_neighbor_build(&sim->nb, &sim->balls, &sim->walls, sim->remap, hdem_models_pair_flip, sim);
-  g_clear_pointer(&sim->remap, g_free);
-  if (sim->pending_history) install_pending_history(sim);
+  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) hdem_sim_sort_balls(sim);
+  hdem_sim_rebuild_lists(sim, hdem_sim_ball_index);
   return TRUE;
 }
 

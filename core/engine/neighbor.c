@@ -38,6 +38,7 @@ hdem_neighbor_clear(HdemNeighbor *nb)
   g_free(nb->x0);
   g_free(nb->xw);
   g_free(nb->r0);
+  g_free(nb->built_id);
   g_free(nb->cell_start);
   g_free(nb->cell_ball);
   memset(nb, 0, sizeof *nb);
@@ -345,7 +346,10 @@ hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gi
     memcpy(nb->x0, b->x, sizeof(double[3]) * (gsize)n);
     memcpy(nb->r0, b->radius, sizeof(double) * (gsize)n);
   }
+  nb->built_id = g_renew(int64_t, nb->built_id, MAX(n, 1));
+  if (n > 0) memcpy(nb->built_id, b->id, sizeof(int64_t) * (gsize)n);
   nb->n0 = n;
+  nb->n_built = n;
   nb->builds++;
 }
 
@@ -355,6 +359,13 @@ hdem_neighbor_build_walls(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w)
   g_return_if_fail(nb->builds > 0 && b->n == nb->n0);
   wall_list_build(nb, b, w, NULL);
   nb->wall_builds++;
+}
+
+gboolean
+hdem_neighbor_same_balls(const HdemNeighbor *nb, const HdemBalls *b)
+{
+  return nb->built_id && b->n == nb->n_built &&
+         (b->n == 0 || memcmp(b->id, nb->built_id, sizeof(int64_t) * (gsize)b->n) == 0);
 }
 
 gint64

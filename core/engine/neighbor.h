@@ -43,7 +43,10 @@ typedef struct {
   double (*x0)[3];    /* positions at the last rebuild (m) */
   double (*xw)[3];    /* positions at the last build of the ball-wall list (m) */
   double *r0;         /* radii at the last rebuild (m) */
-  gint64 n0;          /* balls at the last rebuild */
+  gint64 n0;          /* balls at the last rebuild (a decomposed run: its own balls) */
+  int64_t *built_id;  /* n_built: the id of the ball at each index at the last rebuild, -1 for
+                         one known only as removed (a checkpoint of format 1), NULL before */
+  gint64 n_built;     /* balls (own balls and ghosts) at the last rebuild */
   gint64 builds;      /* rebuilds so far */
   gint64 wall_builds; /* rebuilds of the ball-wall list alone (a wall moved) */
   int threads;        /* threads the build may use */
@@ -78,13 +81,18 @@ typedef const gboolean *(*HdemFlipFn)(void *data, gint64 i, gint64 j);
 /* Rebuilds both lists and carries the history of touching pairs over.
  * `map` (old index -> new index or -1, length = balls at the last rebuild)
  * describes balls removed or reordered since; NULL when indices did not
- * change. Ball-wall entries never reverse. */
+ * change. Ball-wall entries never reverse. Records the balls' ids
+ * (`built_id`) for the next rebuild's map. */
 void hdem_neighbor_build(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w, const gint64 *map,
                          HdemFlipFn flip, void *flip_data);
 
 /* Rebuilds the ball-wall list alone (balls neither removed nor reordered
  * since the last full rebuild), carrying the history of touching entries. */
 void hdem_neighbor_build_walls(HdemNeighbor *nb, const HdemBalls *b, HdemWalls *w);
+
+/* TRUE when `b` holds the balls of the last rebuild, each at its index then:
+ * none removed, added or reordered since, so the lists' indices still hold. */
+gboolean hdem_neighbor_same_balls(const HdemNeighbor *nb, const HdemBalls *b);
 
 /* Entry (row, partner) of a list, -1 if absent. */
 gint64 hdem_pairlist_find(const HdemPairList *l, gint64 row, int32_t partner);

@@ -37,12 +37,12 @@ bond_flip(void *data, int16_t type)
   return ((const HdemModel *)g_ptr_array_index(sim->models, type))->flip;
 }
 
-gint64 *
+gboolean
 hdem_sim_sort_balls(HdemSim *sim)
 {
   HdemBalls *B = &sim->balls;
   gint64 n = B->n;
-  if (n < 2) return NULL;
+  if (n < 2) return FALSE;
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, rmax = 0;
   for (gint64 i = 0; i < n; i++) {
     for (int k = 0; k < 3; k++) lo[k] = MIN(lo[k], B->x[i][k]);
@@ -66,11 +66,12 @@ hdem_sim_sort_balls(HdemSim *sim)
   g_free(items);
   if (same) {
     g_free(order);
-    return NULL;
+    return FALSE;
   }
   gint64 *map = g_new(gint64, n);
   hdem_balls_permute(B, order, map);
   hdem_bonds_remap(&sim->bonds, map, bond_flip, sim);
   g_free(order);
-  return map;
+  g_free(map);
+  return TRUE;
 }

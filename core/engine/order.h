@@ -7,9 +7,9 @@ G_BEGIN_DECLS
 
 /* Reorders the balls along a Morton (Z-order) curve through the cells of a
  * grid of the neighbour-list cell size, so that contact loops touch memory
- * in order. Bonds follow. Returns the map old index -> new index (g_free),
- * or NULL when the order did not change. Deterministic: ties keep the old
- * order. */
-gint64 *hdem_sim_sort_balls(HdemSim *sim);
+ * in order. Bonds follow (the neighbour lists find their balls by id at
+ * the next rebuild, rebuild.h). Returns FALSE when the order did not
+ * change. Deterministic: ties keep the old order. */
+gboolean hdem_sim_sort_balls(HdemSim *sim);
 
 G_END_DECLS

@@ -150,7 +150,6 @@ hdem_sim_free(HdemSim *sim)
   g_aligned_free(sim->work.hot_pos);
   g_aligned_free(sim->work.hot);
   g_free(sim->work.wall_f);
-  g_free(sim->remap);
   hdem_pending_history_free(sim->pending_history);
   g_free(sim->stop_reason);
   g_clear_error(&sim->error);
@@ -564,13 +563,7 @@ hdem_sim_step(HdemSim *sim, GError **error)
     hdem_balls_sweep(&sim->balls, map);
     for (gint64 k = old_n; k < len; k++) map[k] = k;
     hdem_bonds_remap(&sim->bonds, map, NULL, NULL); /* removal keeps the order */
-    if (sim->remap) { /* compose with an earlier removal since the last rebuild */
-      for (gint64 k = 0; k < sim->nb.n0; k++)
-        if (sim->remap[k] >= 0) sim->remap[k] = map[sim->remap[k]];
-      g_free(map);
-    } else {
-      sim->remap = map;
-    }
+    g_free(map); /* the neighbour lists find their balls by id at the next rebuild */
   }
   sim->phase.outflow += hdem_clock() - t1;
   /* particle factories add their balls last, into the space the removals left */

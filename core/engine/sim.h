@@ -243,7 +243,6 @@ struct HdemSim {
   double worst_overlap_ratio; /* largest overlap ratio seen in the run */
   double worst_overlap_time;  /* when it was seen (s) */
   gboolean warned_unmodelled; /* the "no contact model for this pair" warning was given */
-  gint64 *remap;              /* old -> new ball index since the last rebuild, or NULL */
   gint64 next_cluster;        /* cluster id given to the next cluster or clump */
   GArray *growths;            /* HdemGrowth still in progress */
   GArray *fills;              /* HdemFill of every host->generate call, in order */

@@ -13,7 +13,9 @@
 #include "engine/motion.h"
 #include "plugin/crash.h"
 
-#define CHECKPOINT_FORMAT 1
+/* 2: the neighbour lists' balls by id (neighbor/built_id); 1 had neighbor/remap instead,
+ * read as well (built_ids) */
+#define CHECKPOINT_FORMAT 2
 
 typedef enum { K_F64, K_I64, K_I32, K_U32, K_I16, K_U8 } Kind;
 
@@ -249,17 +251,64 @@ hdem_h5_string_attribute(hid_t file, const char *obj, const char *name)
   return out;
 }
 
-/* What the stored arrays' layout depends on: refused by another build. */
+/* What the stored arrays' layout depends on, in checkpoint format `format`. */
 static char *
-layout_fingerprint(void)
+layout_of_format(int format)
 {
   return g_strdup_printf("hempdem %s format %d: ptr %zu, HdemWall %zu, HdemMotion %zu, "
                          "HdemMotionWave %zu, HdemPrimitive %zu, HdemBondBreak %zu, "
                          "HdemOutflowRecord %zu, HdemGrowth %zu, gboolean %zu",
-                         HEMPDEM_VERSION, CHECKPOINT_FORMAT, sizeof(void *), sizeof(HdemWall),
+                         HEMPDEM_VERSION, format, sizeof(void *), sizeof(HdemWall),
                          sizeof(HdemMotion), sizeof(HdemMotionWave), sizeof(HdemPrimitive),
                          sizeof(HdemBondBreak), sizeof(HdemOutflowRecord), sizeof(HdemGrowth),
                          sizeof(gboolean));
+}
+
+/* The layout this build writes. */
+static char *
+layout_fingerprint(void)
+{
+  return layout_of_format(CHECKPOINT_FORMAT);
+}
+
+/* The checkpoint's layout (`fp`, NULL if it has none) is this build's, or
+ * that of format 1 (the same but neighbor/remap for neighbor/built_id) of a
+ * build otherwise alike. Otherwise fails with "written by another hempdem
+ * build ...: `what`". */
+static void
+check_layout(Ck *c, const char *fp, const char *what)
+{
+  char *want = layout_fingerprint(), *one = layout_of_format(1);
+  if (!fp || (strcmp(fp, want) != 0 && strcmp(fp, one) != 0))
+    ck_fail(c, "written by another hempdem build (%s; this one: %s): %s", fp ? fp : "no layout",
+            want, what);
+  g_free(one);
+  g_free(want);
+}
+
+/* The ids of the balls at the last rebuild of the neighbour lists (n0 of
+ * them in a serial run), which the next rebuild finds by id.
+ * Saved as neighbor/built_id; a checkpoint of format 1 has instead
+ * neighbor/remap, their old index -> present index or -1 (absent when no
+ * ball left since): their ids are then read from the present balls `B`,
+ * -1 for a ball removed since. Returns the count. */
+static gint64
+built_ids(Ck *c, const HdemBalls *B, gint64 n0, int64_t **ids, gint64 n_built)
+{
+  if (!c->load || stored_len(c, "neighbor/built_id") >= 0)
+    return var(c, "neighbor/built_id", K_I64, sizeof(int64_t), (void **)ids, n_built, 0);
+  gint64 *remap = NULL;
+  gint64 n = VAR(c, "neighbor/remap", K_I64, remap, n0, 0);
+  if (remap && n != n0)
+    ck_fail(c, "neighbor/remap holds %" G_GINT64_FORMAT " values, neighbor/n0 is %" G_GINT64_FORMAT,
+            n, n0);
+  *ids = g_renew(int64_t, *ids, MAX(n0, 1));
+  for (gint64 k = 0; k < n0 && !c->error; k++) {
+    gint64 s = remap ? remap[k] : k; /* the present index of the ball k of the rebuild */
+    (*ids)[k] = s >= 0 && s < B->n ? B->id[s] : -1;
+  }
+  g_free(remap);
+  return n0;
 }
 
 /* ---------------- the state, both ways ---------------- */
@@ -576,7 +625,7 @@ state(Ck *c, HdemSim *sim, HdemRunState *rs)
   VAR(c, "neighbor/x0", K_F64, sim->nb.x0, sim->nb.n0, 1);
   VAR(c, "neighbor/xw", K_F64, sim->nb.xw, sim->nb.n0, 1);
   VAR(c, "neighbor/r0", K_F64, sim->nb.r0, sim->nb.n0, 1);
-  VAR(c, "neighbor/remap", K_I64, sim->remap, sim->nb.n0, 0); /* NULL: no removal pending */
+  sim->nb.n_built = built_ids(c, &sim->balls, sim->nb.n0, &sim->nb.built_id, sim->nb.n_built);
   pairlist(c, "neighbor/pairs", &sim->nb.pairs, TRUE);
   if (c->load && !c->error) { /* derived from the list: derive again, as the run had them */
     sim->work.chunks_builds = sim->work.chunks_wall_builds = -1;
@@ -796,14 +845,9 @@ hdem_checkpoint_info(const char *path, char **yaml, char **config_path, gint64 *
   hid_t f = open_ro(path, error);
   if (f < 0) return FALSE;
   Ck c = {f, -1, TRUE, path, NULL};
-  char *fp = hdem_h5_string_attribute(f, ".", "layout"), *want = layout_fingerprint();
-  if (!fp || strcmp(fp, want) != 0)
-    ck_fail(&c,
-            "written by another hempdem build (%s; this one: %s): resume with the hempdem "
-            "that wrote it",
-            fp ? fp : "no layout", want);
+  char *fp = hdem_h5_string_attribute(f, ".", "layout");
+  check_layout(&c, fp, "resume with the hempdem that wrote it");
   g_free(fp);
-  g_free(want);
   char *not_resumable = hdem_h5_string_attribute(f, ".", "not_resumable");
   char *machine = hdem_h5_string_attribute(f, ".", "machine");
   if (not_resumable && *not_resumable)
@@ -992,7 +1036,7 @@ hdem_saved_clear(HdemSaved *s)
   hdem_clumps_clear(&s->clumps);
   pairlist_free(&s->pairs);
   pairlist_free(&s->walls);
-  g_free(s->remap);
+  g_free(s->built_id);
   if (s->prims) g_array_free(s->prims, TRUE);
   for (int k = 0; k < 4; k++)
     if (s->names[k]) g_ptr_array_free(s->names[k], TRUE);
@@ -1006,14 +1050,11 @@ hdem_checkpoint_read_saved(const char *path, HdemSaved *s, GError **error)
   hid_t f = open_ro(path, error);
   if (f < 0) return FALSE;
   Ck c = {f, -1, TRUE, path, NULL};
-  char *fp = hdem_h5_string_attribute(f, ".", "layout"), *want = layout_fingerprint();
-  if (!fp || strcmp(fp, want) != 0)
-    ck_fail(&c,
-            "written by another hempdem build (%s; this one: %s): import it with the hempdem "
-            "that wrote it, or import its results.h5 (without the contact history)",
-            fp ? fp : "no layout", want);
+  char *fp = hdem_h5_string_attribute(f, ".", "layout");
+  check_layout(&c, fp,
+               "import it with the hempdem that wrote it, or import its results.h5 (without the "
+               "contact history)");
   g_free(fp);
-  g_free(want);
   FIX(&c, "sim/time", K_F64, s->time);
   hdem_balls_init(&s->balls);
   balls(&c, &s->balls);
@@ -1026,7 +1067,7 @@ hdem_checkpoint_read_saved(const char *path, HdemSaved *s, GError **error)
   s->walls.n_hist = nh;
   pairlist(&c, "neighbor/walls", &s->walls, FALSE);
   FIX(&c, "neighbor/n0", K_I64, s->n0);
-  VAR(&c, "neighbor/remap", K_I64, s->remap, s->n0, 0);
+  s->n_built = built_ids(&c, &s->balls, s->n0, &s->built_id, 0);
   nh = 0;
   FIX(&c, "bonds/n_hist", K_U32, nh);
   hdem_bonds_init(&s->bonds, nh);

@@ -65,8 +65,8 @@ int hdem_checkpoint_get(HdemSim *sim, const char *name, HdemCheckpointType type,
                         void *data);
 
 /* A run's saved state as stored (host->import_state): every ball array, the
- * neighbour lists with their history (indices as at the last rebuild, `remap`
- * old -> current when balls left since, NULL otherwise), bonds, clumps, the wall
+ * neighbour lists with their history (indices as at the last rebuild, the
+ * ids of the balls then in `built_id`, -1 for one removed since), bonds, clumps, the wall
  * primitives at their pose, and the names the indices refer to: names[0]
  * materials, [1] bond types, [2] their models, [3] particle classes (bond type
  * k is model n_contact_models + k). */
@@ -74,8 +74,9 @@ typedef struct {
   double time; /* s */
   HdemBalls balls;
   HdemPairList pairs, walls;
-  gint64 n0;     /* balls at the last rebuild */
-  gint64 *remap; /* length n0, or NULL */
+  gint64 n0;         /* balls at the last rebuild */
+  int64_t *built_id; /* n_built: the id of the ball at each index at the last rebuild */
+  gint64 n_built;
   HdemBonds bonds;
   HdemClumps clumps;
   GArray *prims; /* HdemPrimitive at the pose of the checkpoint */

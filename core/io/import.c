@@ -551,7 +551,7 @@ import_checkpoint(HdemSim *sim, HdemImport *spec, const char *path, GError **err
     /* list index (at the last rebuild) -> saved ball -> new ball id */
 #define NEW_ID(k)                                                                                  \
   ({                                                                                               \
-    gint64 s_ = (S.remap && (k) < S.n0) ? S.remap[(k)] : (k);                                      \
+    gint64 s_ = (k) < S.n_built ? hdem_balls_index(&S.balls, S.built_id[(k)]) : (k);               \
     (s_ >= 0 && s_ < n && index[s_] >= 0) ? sim->balls.id[index[s_]] : (gint64)-1;                 \
   })
     for (gint64 k = 0; k < S.pairs.n; k++) {
