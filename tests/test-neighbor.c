@@ -3,7 +3,9 @@
 #include <string.h>
 
 #include "engine/neighbor.h"
+#include "engine/rebuild.h"
 #include "engine/rng.h"
+#include "testutil.h"
 
 static void
 random_balls(HdemBalls *b, gint64 n, double box, double rmin, double rmax, HdemRng *rng)
@@ -150,11 +152,88 @@ test_history_carry_over(void)
   hdem_balls_clear(&b);
 }
 
+/* A pair's tag in history field f: fields that flip when the pair's order
+ * reverses get a value odd in (a, b), the others one even in it. */
+static double
+pair_tag(const gboolean *flip, guint f, gint64 a, gint64 b)
+{
+  return flip && flip[f] ? (double)(a - b) * (f + 1) : (double)(a + b) * (f + 1) + 0.25;
+}
+
+/* The one rebuild (rebuild.h) of a simulation finds the balls of the last
+ * build by id: after balls were removed and the rest reordered (the store
+ * reversed, as a sort may do), every surviving pair keeps its history, with
+ * the fields that flip negated, and the lists hold the present indices. */
+static void
+test_rebuild_by_id(void)
+{
+  GString *y = g_string_new(
+      "hempdem: 1\n"
+      "materials: {m: {density: 1000 kg/m^3, kn: 100 N/m, ks: 100 N/m, friction: 0.5}}\n"
+      "contacts: [{between: [m, m], model: linear}]\n"
+      "solver: {timestep: 1e-5 s, gravity: [0, 0, 0], duration: 1 s}\n"
+      "machine: {plugin: scene, params: {balls: [");
+  for (int k = 0; k < 24; k++) /* two rows of touching balls */
+    g_string_append_printf(y, "%s{position: [%g mm, %g mm, 0], radius: 1 mm, material: m}",
+                           k ? ", " : "", 1.95 * (k % 12), 1.95 * (k / 12));
+  g_string_append(y, "]}}\n");
+  HdemSim *sim = test_sim(y->str);
+  g_string_free(y, TRUE);
+  HdemNeighbor *nb = &sim->nb;
+  HdemBalls *B = &sim->balls;
+  HdemPairList *P = &nb->pairs;
+  g_assert_cmpint(nb->builds, >, 0);
+  g_assert_true(hdem_neighbor_same_balls(nb, B));
+  g_assert_cmpuint(P->n_hist, >, 0);
+  gint64 before = P->n;
+  g_assert_cmpint(before, >, 30);
+  for (gint64 e = 0; e < P->n; e++) {
+    const gboolean *flip = hdem_models_pair_flip(sim, P->i[e], P->j[e]);
+    P->touching[e] = 1;
+    for (guint f = 0; f < P->n_hist; f++)
+      P->hist[(gsize)e * P->n_hist + f] = pair_tag(flip, f, B->id[P->i[e]], B->id[P->j[e]]);
+  }
+  gint64 *old_index = g_new(gint64, B->next_id); /* ball id -> its index in the lists */
+  for (gint64 i = 0; i < B->n; i++) old_index[B->id[i]] = i;
+  /* remove every fifth ball, then reverse the order of the others */
+  GHashTable *gone = g_hash_table_new(g_direct_hash, g_direct_equal);
+  for (gint64 i = 0; i < B->n; i += 5) {
+    g_hash_table_add(gone, GSIZE_TO_POINTER((gsize)B->id[i]));
+    hdem_balls_doom(B, i);
+  }
+  hdem_balls_sweep(B, NULL);
+  g_assert_false(hdem_neighbor_same_balls(nb, B));
+  gint64 *order = g_new(gint64, B->n);
+  for (gint64 k = 0; k < B->n; k++) order[k] = B->n - 1 - k;
+  hdem_balls_permute(B, order, NULL);
+  g_free(order);
+  /* the pairs of the old list between surviving balls, by id */
+  gint64 expected = 0;
+  for (gint64 e = 0; e < before; e++)
+    expected += !g_hash_table_contains(gone, GSIZE_TO_POINTER((gsize)nb->built_id[P->i[e]])) &&
+                !g_hash_table_contains(gone, GSIZE_TO_POINTER((gsize)nb->built_id[P->j[e]]));
+  hdem_sim_rebuild_lists(sim, hdem_sim_ball_index);
+  g_assert_true(hdem_neighbor_same_balls(nb, B));
+  g_assert_cmpint(P->n, ==, expected); /* nobody moved: the same pairs */
+  for (gint64 e = 0; e < P->n; e++) {
+    g_assert_true(P->touching[e]);
+    gint64 a = B->id[P->i[e]], b = B->id[P->j[e]];
+    g_assert_cmpint(old_index[a], >, old_index[b]); /* reversed: the old partner is the row */
+    const gboolean *flip = hdem_models_pair_flip(sim, P->i[e], P->j[e]);
+    for (guint f = 0; f < P->n_hist; f++)
+      g_assert_cmpfloat(P->hist[(gsize)e * P->n_hist + f], ==, pair_tag(flip, f, a, b));
+  }
+  g_hash_table_destroy(gone);
+  g_free(old_index);
+  hdem_sim_free(sim);
+}
+
 int
 main(int argc, char **argv)
 {
   g_test_init(&argc, &argv, NULL);
   g_test_add_func("/neighbor/brute-force", test_brute_force);
   g_test_add_func("/neighbor/history-carry-over", test_history_carry_over);
+  g_test_add_func("/neighbor/rebuild-by-id", test_rebuild_by_id);
   return g_test_run();
 }

@@ -9,6 +9,7 @@ status.
 Usage: test_checkpoint.py HEMPDEM_EXECUTABLE TEST_PLUGIN_DIR (run by meson test)."""
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -234,6 +235,57 @@ class Factories(Base):
             # balls were inserted before and after the stop (dt 2.7e-6 s: step 11000 ~ 0.03 s)
             self.assertGreater(m[-1], m[len(m) // 2])
             self.assertGreater(m[len(m) // 2], 0)
+
+
+class Format1(Base):
+    def test_format_1_checkpoint(self):
+        """A checkpoint of format 1, which kept the neighbour lists' balls as an old ->
+        present index map (neighbor/remap, -1 for a removed ball; none when nothing left
+        since the last rebuild) where format 2 keeps their ids (neighbor/built_id),
+        resumes bit for bit as the one in format 2 does. The stop is in a step in which
+        a piece left through the outlet, so a removal is pending, and every rebuild
+        sorts the balls (sort_every 1): the first rebuild after the resume must find the
+        balls of the lists across the removal and the sort to keep their histories
+        (a map that ignored the removal moves the history of the balls after it)."""
+        # every step sampled: row k of a history is step k
+        every = ["--set", "solver.sort_every=1", "--set", "output.history_every=1"]
+        with tempfile.TemporaryDirectory() as tmp:
+            full = os.path.join(tmp, "full")
+            r = run(SCENE, full, *every)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(os.path.join(full, "results.h5"), "r") as f:
+                count = f["histories/outflow.passed.count"][:, 1]
+            # the first piece to leave after the clumps' release (2 ms, near step 8000),
+            # when balls after it in the lists touch
+            step = next(k for k in range(8000, len(count)) if count[k] > count[k - 1])
+            part, old = os.path.join(tmp, "part"), os.path.join(tmp, "old")
+            r = run(SCENE, part, *every, "--stop-at-step", str(step))
+            self.assertEqual(r.returncode, 130, r.stderr)
+            shutil.copytree(part, old)
+            with h5py.File(os.path.join(old, "checkpoint.h5"), "r+") as f:
+                self.assertIn("format 2:", f.attrs["layout"])
+                index = {int(i): k for k, i in enumerate(f["balls/id"][:])}
+                built = f["neighbor/built_id"][:]
+                self.assertEqual(len(built), f["neighbor/n0"][0])
+                remap = np.array([index.get(int(i), -1) for i in built], dtype=np.int64)
+                self.assertIn(-1, remap)  # a ball of the lists has left: a removal pending
+                # contacts with history whose balls moved to a lower index
+                pairs = f["neighbor/pairs"]
+                after = pairs["i"][:] > np.argmin(remap)
+                self.assertGreater(np.count_nonzero(pairs["touching"][:] & after), 50)
+                del f["neighbor/built_id"]
+                f.create_dataset("neighbor/remap", data=remap)
+                f.attrs["layout"] = f.attrs["layout"].replace("format 2:", "format 1:")
+            for d in (part, old):
+                r = resume(d)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertGreater(self.assertSameRun(full, d), 300)
+            # a layout of another format is refused
+            with h5py.File(os.path.join(old, "checkpoint.h5"), "r+") as f:
+                f.attrs["layout"] = f.attrs["layout"].replace("format 1:", "format 3:")
+            r = resume(old, "--set", "solver.duration=5 ms")
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("written by another hempdem build", r.stderr)
 
 
 class Signals(Base):

@@ -126,6 +126,34 @@ class Import(unittest.TestCase):
         self.assertLess(dv["true"], 1e-12)
         self.assertGreater(dv["false"], 1e-4)
 
+    def test_checkpoint_of_format_1(self):
+        """A checkpoint of format 1 (neighbor/remap where format 2 keeps the lists' balls
+        by id, neighbor/built_id; tests/test_checkpoint.py Format1) imports with its
+        contact history as the same state in format 2 does: the same run bit for bit."""
+        ck = os.path.join(self.bed, "checkpoint.h5")
+        old = os.path.join(self.tmp.name, "format1.h5")
+        shutil.copy(ck, old)
+        with h5py.File(old, "r+") as f:
+            index = {int(i): k for k, i in enumerate(f["balls/id"][:])}
+            built = f["neighbor/built_id"][:]
+            remap = np.array([index.get(int(i), -1) for i in built], dtype=np.int64)
+            del f["neighbor/built_id"]
+            if not np.array_equal(remap, np.arange(len(remap))):  # as format 1 wrote it
+                f.create_dataset("neighbor/remap", data=remap)
+            f.attrs["layout"] = f.attrs["layout"].replace("format 2:", "format 1:")
+        runs = []
+        for name, path in (("f2", ck), ("f1", old)):
+            r, out = self.restart(f"{{from: {path}, contacts: true}}", "ck_" + name,
+                                  "solver.max_steps=50", "solver.damping.local=0.7")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(os.path.join(out, "results.h5")) as f:
+                g = f["snapshots"][sorted(f["snapshots"])[-1]]
+                runs.append([f["histories/ek"][:], f["histories/floor_force"][:],
+                             g["position"][:], g["velocity"][:]])
+        for a, b in zip(*runs):
+            self.assertTrue(np.array_equal(a, b))
+        self.assertGreater(np.abs(runs[0][1][:, 1]).max(), 0.0)  # the bed presses on the floor
+
     def test_offset_and_rename(self):
         r, out = self.restart(
             f"{{from: {self.bed}, offset: [0, 0, 1 mm], materials: {{grain: sand}}}}", "off",
