@@ -180,29 +180,109 @@ typedef struct HdemPendingHistory {
 } HdemPendingHistory;
 void hdem_pending_history_free(HdemPendingHistory *p); /* NULL-safe */
 
+/* Wall-clock seconds of the steps, by phase (summary.json phase_times_s). */
+typedef struct {
+  double integrate; /* kicks, drift, wall motion (s) */
+  double neighbor;  /* rebuild checks and rebuilds of the neighbour lists (s) */
+  double forces;    /* contact, bond and wall forces, without the neighbour part (s) */
+  double machine;   /* the machine's hooks (s) */
+  double outflow;   /* outlets and the sweep of removed balls (s) */
+} HdemPhaseTimes;
+
+/* The run's clock, its limits and its control. Owner: the step loop
+ * (engine/sim.c advances time and step and sets dt; run/run.c's loop checks
+ * the limits, sets the stop and times the phases). run/experiment.c sets the
+ * limits and threads from `solver:` and the command line; host->stop() and
+ * host->error() (run/host.c) set stop_requested / stop_reason and error; a
+ * checkpoint saves and restores time, step, dt and the stop. */
+typedef struct {
+  double time;             /* simulated time (s) */
+  gint64 step;             /* steps done (1) */
+  double dt;               /* current time step (s) */
+  gboolean dt_stale;       /* the automatic time step must be re-estimated */
+  GArray *dt_probes;       /* HdemDtProbe: balls to come that the time step allows for */
+  double duration;         /* simulated time to stop at (s), INFINITY when unset */
+  gint64 max_steps;        /* steps to stop after (1), G_MAXINT64 when unset */
+  gboolean at_rest;        /* evaluation of the initial state: no time has passed, so
+                              models see dt = 0 (no history increment) */
+  gboolean stop_requested; /* the run ends after this step (a machine, a limit, Ctrl-C) */
+  char *stop_reason;       /* why it stopped (summary.json stop_reason), NULL = not stopped */
+  GError *error;           /* set by host->error(), taken by hdem_sim_take_error */
+  int threads;             /* OpenMP threads of the run (1) */
+  double loop_time;        /* wall-clock time spent in the step loop (s) */
+  HdemPhaseTimes phase;    /* that time by phase */
+} HdemRun;
+
+/* The solver's settings: run/experiment.c sets them from `solver:` (and
+ * the defaults of hdem_sim_new); the engine only reads them. */
+typedef struct {
+  HdemDtMode dt_mode;      /* fixed step or estimated from the critical step */
+  double dt_safety;        /* fraction of the critical step used by auto (1) */
+  double damping;          /* PFC local damping coefficient alpha (1) */
+  double gravity[3];       /* gravitational acceleration (m/s^2) */
+  double max_overlap_warn; /* overlap / radius ratio above which a warning is kept (1) */
+  gint64 sort_every;       /* reorder balls in space every this many rebuilds, 0 never */
+} HdemSolverSettings;
+
+/* What the run measures and reports. Owners: engine/quantities.c
+ * registers the quantities; the sampler of run/run.c records the histories
+ * and sets want_energy; machines (host->result, run/host.c) add the results;
+ * hdem_sim_warn (engine/sim.c) keeps the warnings. summary.c and the
+ * results file write them out. */
+typedef struct {
+  GPtrArray *quantities; /* HdemQuantity *: what can be sampled */
+  GPtrArray *histories;  /* HdemHistory *: the series recorded */
+  GArray *results;       /* HdemResult: the machine's scalar results */
+  GPtrArray *warnings;   /* char *: the warnings of the run, unique */
+  gboolean want_energy;  /* the current evaluation must compute strain energy */
+} HdemMeasures;
+
+/* Statistics of the contacts: engine/forces.c writes them in every force
+ * evaluation; quantities, summary.json and checkpoints read them. */
+typedef struct {
+  gint64 contacts;            /* ball-ball + ball-wall contacts touching in the last evaluation */
+  gint64 pair_contacts;       /* the ball-ball part of `contacts` */
+  double max_overlap_ratio;   /* largest overlap / min radius in the last evaluation (1) */
+  double mean_overlap_ratio;  /* mean overlap / min radius of its contacts (1) */
+  gint64 overlap_warnings;    /* contact-evaluations beyond solver.max_overlap_warn */
+  double worst_overlap_ratio; /* largest overlap ratio seen in the run (1) */
+  double worst_overlap_time;  /* when it was seen (s) */
+  gboolean warned_unmodelled; /* the "no contact model for this pair" warning was given */
+} HdemContactStats;
+
+/* What the builders keep between calls. Owners: build/generate.c (growths,
+ * fills), build/cluster.c and io/import.c (next_cluster), build/factory.c
+ * (factories), io/import.c (pending_history, which the first neighbour
+ * build of engine/forces.c installs and frees). engine/sim.c grows the
+ * growths every step; summary.c writes the fills; checkpoints save them. */
+typedef struct {
+  GArray *growths;      /* HdemGrowth still in progress */
+  GArray *fills;        /* HdemFill of every host->generate call, in order */
+  gint64 next_cluster;  /* cluster id given to the next cluster or clump */
+  GPtrArray *factories; /* HdemFactoryState * (each the head of a factory), owns them;
+                           NULL when there are none */
+  gboolean (*factories_step)(HdemSim *sim, GError **error); /* inserts at the end of a step */
+  /* contact history of an imported state, NULL when there is none */
+  struct HdemPendingHistory *pending_history;
+} HdemBuildState;
+
 struct HdemSim {
   /* experiment */
   HdemNode *config;  /* this member's resolved config (owned) */
   char *config_path; /* the experiment file */
-  char *name;
-  guint64 seed;
+  char *name;        /* the experiment's name */
+  guint64 seed;      /* seed of the random streams */
   const HdemRegistry *registry;
   const HdemHost *host;
-  HdemRng rng; /* plugin-visible stream (host->random_uniform) */
+  HdemRng rng;            /* plugin-visible stream (host->random_uniform) */
+  GPtrArray *owned;       /* char *: strings handed to plugins, freed with the sim (host.c) */
+  GPtrArray *owned_nodes; /* HdemNode *: parsed defaults of NODE parameters handed to
+                             plugins (host->node_read), freed with the sim */
 
-  /* solver settings */
-  HdemDtMode dt_mode;
-  double dt;               /* current time step (s) */
-  double dt_safety;        /* fraction of the critical step used by auto */
-  double damping;          /* PFC local damping coefficient alpha */
-  double gravity[3];       /* m/s^2 */
-  double duration;         /* s, INFINITY when unset */
-  gint64 max_steps;        /* G_MAXINT64 when unset */
-  double max_overlap_warn; /* overlap/radius ratio above which a warning is kept */
+  HdemSolverSettings solver; /* `solver:` (experiment.c) */
+  HdemRun run;               /* clock, limits, stop, error, threads (the step loop) */
 
   /* state */
-  double time; /* s */
-  gint64 step;
   HdemMaterials materials;
   HdemBalls balls;
   HdemWalls walls;
@@ -213,9 +293,11 @@ struct HdemSim {
   guint n_contact_models;       /* the first n are proximity models */
   HdemModelTables model_tables; /* material pair -> contact model (models.h) */
   gboolean nonlinear;           /* a model has HDEM_MODEL_NONLINEAR */
+  GPtrArray *classes;           /* char *: particle-class labels; balls.pclass indexes them */
 
   /* per-entry results of the force phase */
-  HdemForceWork work; /* the force phase's arrays (forces.c) */
+  HdemForceWork work;     /* the force phase's arrays (forces.c) */
+  HdemContactStats stats; /* contacts and overlaps of the evaluations (forces.c) */
 
   /* machine */
   const HdemMachineClass *machine_cls;
@@ -224,69 +306,24 @@ struct HdemSim {
   void *machine_params;
 
   /* measurements */
-  GPtrArray *quantities;      /* HdemQuantity * */
-  GPtrArray *histories;       /* HdemHistory * */
-  GArray *results;            /* HdemResult */
-  GPtrArray *owned;           /* char *: strings handed to plugins, freed with the sim */
-  GPtrArray *owned_nodes;     /* HdemNode *: parsed defaults of NODE parameters handed to
-                                 plugins (host->node_read), freed with the sim */
-  GPtrArray *warnings;        /* char *, unique */
-  gint64 contacts;            /* ball-ball + ball-wall contacts touching in the last evaluation */
-  gint64 pair_contacts;       /* the ball-ball part of `contacts` */
-  double max_overlap_ratio;   /* largest overlap / min radius in the last evaluation */
-  double mean_overlap_ratio;  /* mean overlap / min radius of its contacts (1) */
-  HdemEnergyLedger energy;    /* energies stored, dissipated, put in, carried out (energy.h) */
-  gboolean want_energy;       /* the current evaluation must compute strain energy */
-  gboolean at_rest;           /* evaluation of the initial state: no time has passed, so
-                                 models see dt = 0 (no history increment) */
-  gint64 overlap_warnings;    /* contact-evaluations beyond max_overlap_warn */
-  double worst_overlap_ratio; /* largest overlap ratio seen in the run */
-  double worst_overlap_time;  /* when it was seen (s) */
-  gboolean warned_unmodelled; /* the "no contact model for this pair" warning was given */
-  gint64 next_cluster;        /* cluster id given to the next cluster or clump */
-  GArray *growths;            /* HdemGrowth still in progress */
-  GArray *fills;              /* HdemFill of every host->generate call, in order */
-  gint64 sort_every;          /* reorder balls in space every this many rebuilds, 0 never */
-  gboolean dt_stale;          /* the automatic time step must be re-estimated */
-  GArray *dt_probes;          /* HdemDtProbe: balls to come that the time step allows for */
+  HdemMeasures measures;   /* quantities, histories, results, warnings */
+  HdemEnergyLedger energy; /* energies stored, dissipated, put in, carried out (energy.h) */
 
-  /* particle factories (build/factory.c), NULL when there are none */
-  GPtrArray *factories; /* HdemFactoryState * (each the head of a factory), owns them */
-  gboolean (*factories_step)(HdemSim *sim, GError **error); /* inserts at the end of a step */
+  HdemBuildState build; /* growths, fills, factories, imported history (build/) */
 
-  /* contact history of an imported state (io/import.c), installed by the first neighbour
-   * build and freed then; NULL when there is none */
-  struct HdemPendingHistory *pending_history;
-
-  /* leaving the domain (outflow.c) */
+  /* leaving the domain */
   HdemOutflowState outflow; /* outlets and what left through them (outflow.c) */
-  GPtrArray *classes;       /* char *: particle-class labels; balls.pclass indexes them */
+  HdemEscape escape;        /* balls that left the domain (escape.c) */
 
-  HdemOutputSettings output;
-  double loop_time;   /* wall-clock seconds spent in the step loop */
-  struct {            /* wall-clock seconds of the steps, by phase (summary.json phase_times_s) */
-    double integrate; /* kicks, drift, wall motion */
-    double neighbor;  /* rebuild checks and rebuilds of the neighbour lists */
-    double forces;    /* contact, bond and wall forces, without the neighbour part */
-    double machine;   /* the machine's hooks */
-    double outflow;   /* outlets and the sweep of removed balls */
-  } phase;
+  HdemOutputSettings output; /* `output:` */
 
   /* checkpoint being written or read (checkpoint.c), NULL outside the
    * machine's save / restore hooks */
   void *checkpoint;
 
-  HdemEscape escape; /* balls that left the domain (escape.c) */
-
   /* one experiment over several MPI ranks (domain.h), NULL on one */
   struct HdemDomain *domain;
   gint64 ghosts_from; /* balls from this index on are ghosts (G_MAXINT64: none) */
-
-  /* control */
-  gboolean stop_requested;
-  char *stop_reason;
-  GError *error; /* set by host->error() */
-  int threads;
 };
 
 HdemBatchBuf *hdem_batch_new(const HdemModel *m);
