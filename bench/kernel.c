@@ -95,7 +95,7 @@ main(int argc, char **argv)
     for (gsize c = 0; c < HDEM_BATCH; c++) bb->hist_cols[f][c] = 0.0;
   if (!(m->flags & HDEM_MODEL_MOMENTS)) b->mix = b->miy = b->miz = b->mjx = b->mjy = b->mjz = NULL;
   b->energy = NULL; /* a step that samples no energy, as in the benchmark */
-  b->dt = sim->dt;
+  b->dt = sim->run.dt;
   b->n = HDEM_BATCH;
 
   gint64 calls = 0;

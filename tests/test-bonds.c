@@ -122,7 +122,7 @@ test_twist(void)
   double spin[3] = {1e-2, 0, 0}; /* rad/s */
   fix(sim, 0, zero, zero);
   fix(sim, n - 1, zero, spin);
-  while (sim->time < 0.02) test_step(sim, 1);
+  while (sim->run.time < 0.02) test_step(sim, 1);
   fix(sim, n - 1, zero, zero); /* hold the twist */
   test_step(sim, 200000);
   double theta = 1e-2 * 0.02, T = -sim->balls.t[n - 1][0];
@@ -163,8 +163,8 @@ test_gap_and_shear(void)
   /* now shear: ball 1 sideways */
   sim->balls.v[1][0] = 0;
   sim->balls.v[1][1] = 1e-2;
-  double t0 = sim->time, y0 = sim->balls.x[1][1];
-  while (sim->bonds.breaks->len == 0 && sim->time - t0 < 1.0) test_step(sim, 1);
+  double t0 = sim->run.time, y0 = sim->balls.x[1][1];
+  while (sim->bonds.breaks->len == 0 && sim->run.time - t0 < 1.0) test_step(sim, 1);
   g_assert_cmpint(sim->bonds.breaks->len, ==, 1);
   HdemBondBreak *br = &g_array_index(sim->bonds.breaks, HdemBondBreak, 0);
   g_assert_cmpint(br->mode, ==, 2); /* shear */
@@ -195,7 +195,7 @@ test_energy(void)
       sim->balls.v[i][k] = 1e-3 * (2 * hdem_rng_uniform(&rng) - 1);
       sim->balls.w[i][k] = 1.0 * (2 * hdem_rng_uniform(&rng) - 1);
     }
-  sim->want_energy = TRUE;
+  sim->measures.want_energy = TRUE;
   GError *e = NULL;
   g_assert_true(hdem_sim_forces(sim, &e));
   double e0 = hdem_sim_kinetic_energy(sim) + sim->energy.bond + sim->energy.strain, dev = 0,

@@ -83,7 +83,7 @@ test_accounting(void)
   g_assert_cmpint(sim->balls.n, ==, 0);
   double mmax = RHO * 4.0 / 3.0 * G_PI * pow(1.2e-3, 3);
   gint64 steps = 0, checked = 0;
-  while (sim->time < 0.1 - 1e-12) {
+  while (sim->run.time < 0.1 - 1e-12) {
     gint64 before = sim->balls.n;
     test_step(sim, 1);
     steps++;
@@ -92,9 +92,9 @@ test_accounting(void)
       checked++;
     }
     double n = quantity(sim, "factory.feed.count");
-    g_assert_cmpfloat(n, ==, floor(2000 * sim->time * (1 + 1e-12)));
+    g_assert_cmpfloat(n, ==, floor(2000 * sim->run.time * (1 + 1e-12)));
     double m = quantity(sim, "factory.m.mass");
-    double due = 0.01 * (CLAMP(sim->time, 0.02, 0.08) - 0.02);
+    double due = 0.01 * (CLAMP(sim->run.time, 0.02, 0.08) - 0.02);
     g_assert_cmpfloat(fabs(m - due), <=, 0.5 * mmax);
   }
   g_assert_cmpfloat(fabs(quantity(sim, "factory.feed.count") - 200), <=, 1);
@@ -168,10 +168,11 @@ test_region_full(void)
   g_assert_cmpfloat(n, <, 60);
   assert_no_overlap(sim, 0);
   gboolean warned = FALSE;
-  for (guint k = 0; k < sim->warnings->len; k++)
-    warned |= strstr(g_ptr_array_index(sim->warnings, k), "factory 'full' falls behind") != NULL;
+  for (guint k = 0; k < sim->measures.warnings->len; k++)
+    warned |=
+        strstr(g_ptr_array_index(sim->measures.warnings, k), "factory 'full' falls behind") != NULL;
   g_assert_true(warned);
-  const HdemFactoryState *s = g_ptr_array_index(sim->factories, 0);
+  const HdemFactoryState *s = g_ptr_array_index(sim->build.factories, 0);
   g_assert_cmpfloat(s->owed, ==, 2000 - n);
   g_assert_cmpint(s->failures, >, 100);
   hdem_sim_free(sim);
@@ -245,7 +246,7 @@ test_face(void)
       "  - {name: pipe, face: {center: [0, 0, 50 mm], normal: [0, 0, -2], radius: 8 mm},\n"
       "     material: grain, radius: 0.8 mm, radius_max: 1 mm, count_rate: 400,\n"
       "     velocity: [0, 0, -1 m/s]}\n");
-  const double rate = 400, dt = sim->dt;
+  const double rate = 400, dt = sim->run.dt;
   gint64 seen = 0;
   for (int s = 1; s <= 2500; s++) { /* 50 ms */
     test_step(sim, 1);

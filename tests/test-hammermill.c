@@ -29,12 +29,13 @@ mill_run(HdemSim *sim, double spin_time, gint64 max_steps, gint64 every)
   const HdemMachineClass *mc = sim->machine_cls;
   g_assert_true(hdem_histories_sample(sim, &e));
   g_assert_no_error(e);
-  while (!sim->stop_requested && !mc->finished(sim->machine, sim)) {
-    g_assert_cmpint(sim->step, <, max_steps);
+  while (!sim->run.stop_requested && !mc->finished(sim->machine, sim)) {
+    g_assert_cmpint(sim->run.step, <, max_steps);
     /* strain energy on the sampled steps and always near the end, as `hempdem run` */
-    sim->want_energy = (sim->step + 1) % every == 0 || sim->time + 2 * sim->dt >= spin_time;
+    sim->measures.want_energy =
+        (sim->run.step + 1) % every == 0 || sim->run.time + 2 * sim->run.dt >= spin_time;
     test_step(sim, 1);
-    if (sim->step % every == 0) {
+    if (sim->run.step % every == 0) {
       g_assert_true(hdem_histories_sample(sim, &e));
       g_assert_no_error(e);
     }
@@ -45,8 +46,8 @@ mill_run(HdemSim *sim, double spin_time, gint64 max_steps, gint64 every)
 static double
 mill_result(const HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->results->len; k++) {
-    const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
+  for (guint k = 0; k < sim->measures.results->len; k++) {
+    const HdemResult *r = &g_array_index(sim->measures.results, HdemResult, k);
     if (strcmp(r->name, name) == 0) return r->value;
   }
   g_test_message("no result %s", name);
@@ -120,7 +121,7 @@ test_mill(void)
       "torque work %g J, power max %g W, KE max %g J, hammer overlap %g, steps %" G_GINT64_FORMAT,
       feed, passed, inside, broken, work, tq, mill_result(sim, "power_max"),
       mill_result(sim, "kinetic_energy_max"), mill_result(sim, "hammer_overlap_ratio_max"),
-      sim->step);
+      sim->run.step);
   g_assert_cmpfloat(mill_result(sim, "segments"), ==, 4);
   g_assert_cmpfloat(broken, >, 0);
   if (!test_light()) g_assert_cmpfloat(passed, >, 0); /* the first pieces pass after ~15 ms */
@@ -475,15 +476,15 @@ test_revolutions(void)
   double want = 0.5e-3 + 0.06 * 60.0 / 2000;
   double inst = mill_result(sim, "hammer_power_max"),
          win = mill_result(sim, "hammer_power_max_window");
-  g_test_message("ran %g s (want %g s), hammer power max %g W, 1 ms average max %g W", sim->time,
-                 want, inst, win);
-  g_assert_cmpfloat(fabs(sim->time - want), <=, 0.5 * sim->dt + 1e-12);
+  g_test_message("ran %g s (want %g s), hammer power max %g W, 1 ms average max %g W",
+                 sim->run.time, want, inst, win);
+  g_assert_cmpfloat(fabs(sim->run.time - want), <=, 0.5 * sim->run.dt + 1e-12);
   g_assert_cmpfloat(rel(mill_result(sim, "revolution_time"), 0.03), <, 1e-12);
   g_assert_cmpfloat(inst, >, 0);
   g_assert_cmpfloat(win, >, 0);
   g_assert_cmpfloat(win, <=, inst);
   g_assert_true(isnan(mill_result(sim, "hammer_power_max_revolution")));
-  g_assert_cmpfloat(rel(mill_result(sim, "power_sample_interval"), sim->dt), <, 1e-9);
+  g_assert_cmpfloat(rel(mill_result(sim, "power_sample_interval"), sim->run.dt), <, 1e-9);
   hdem_sim_free(sim);
 }
 

@@ -50,14 +50,14 @@ run_impact(HdemSim *sim, int wall)
   (wall ? R - sim->balls.x[0][2] : 2 * R - (sim->balls.x[1][0] - sim->balls.x[0][0]))
   double prev = OVERLAP();
   for (int s = 0; s < 400000 && isnan(im.t_out); s++) {
-    double t0 = sim->time;
+    double t0 = sim->run.time;
     test_step(sim, 1);
     double ov = OVERLAP();
     const double *f = sim->balls.f[0];
     im.fmax = MAX(im.fmax, sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
     im.dmax = MAX(im.dmax, ov);
-    if (prev <= 0 && ov > 0) im.t_in = t0 + (sim->time - t0) * (-prev) / (ov - prev);
-    if (prev > 0 && ov <= 0) im.t_out = t0 + (sim->time - t0) * prev / (prev - ov);
+    if (prev <= 0 && ov > 0) im.t_in = t0 + (sim->run.time - t0) * (-prev) / (ov - prev);
+    if (prev > 0 && ov <= 0) im.t_out = t0 + (sim->run.time - t0) * prev / (prev - ov);
     prev = ov;
   }
 #undef OVERLAP
@@ -266,7 +266,7 @@ test_energy(void)
         frictions[c], restitutions[c], frictions[c], rollings[c], rollings[c]);
     HdemSim *sim = test_sim(yaml);
     g_free(yaml);
-    sim->want_energy = TRUE;
+    sim->measures.want_energy = TRUE;
     GError *e = NULL;
     g_assert_true(hdem_sim_forces(sim, &e));
     double e0 = hdem_sim_kinetic_energy(sim) + sim->energy.strain + sim->energy.contact_dissipation;
@@ -276,7 +276,7 @@ test_energy(void)
       double e1 =
           hdem_sim_kinetic_energy(sim) + sim->energy.strain + sim->energy.contact_dissipation;
       dev = MAX(dev, fabs(e1 - e0));
-      contacts += sim->contacts;
+      contacts += sim->stats.contacts;
     }
     g_test_message("friction %s, restitution %s, rolling %s: dissipated %.4g of the initial "
                    "kinetic energy, books off by at most %.3g",
@@ -428,9 +428,9 @@ test_rayleigh(void)
     HdemSim *sim = test_sim(yaml);
     g_free(yaml);
     test_step(sim, 1);
-    g_test_message("case %d: dt %.15g s, 0.3 x Rayleigh time %.15g s (%.2e)", c, sim->dt, 0.3 * tr,
-                   rel(sim->dt, 0.3 * tr));
-    g_assert_cmpfloat(rel(sim->dt, 0.3 * tr), <, 1e-12);
+    g_test_message("case %d: dt %.15g s, 0.3 x Rayleigh time %.15g s (%.2e)", c, sim->run.dt,
+                   0.3 * tr, rel(sim->run.dt, 0.3 * tr));
+    g_assert_cmpfloat(rel(sim->run.dt, 0.3 * tr), <, 1e-12);
     hdem_sim_free(sim);
   }
 }
@@ -495,7 +495,7 @@ test_rolling(void)
         *mats[c] ? ", " : "", mats[c], wmats[c], laws[c], R - delta);
     HdemSim *sim = test_sim(yaml);
     g_free(yaml);
-    sim->want_energy = TRUE;
+    sim->measures.want_energy = TRUE;
     test_step(sim, 5000); /* settle */
     sim->balls.v[0][0] = v0;
     sim->balls.w[0][1] = v0 / (0.5 * (R + sim->balls.x[0][2]));
@@ -503,10 +503,10 @@ test_rolling(void)
     g_assert_true(hdem_sim_forces(sim, &e));
     double e0 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) + sim->energy.strain +
                 sim->energy.contact_dissipation;
-    double x0 = sim->balls.x[0][0], t0 = sim->time, dev = 0, decel;
-    while (sim->time - t0 < 0.5 * t_stop) test_step(sim, 1);
-    decel = (v0 - sim->balls.v[0][0]) / (sim->time - t0);
-    while (sim->time - t0 < 1.5 * t_stop) {
+    double x0 = sim->balls.x[0][0], t0 = sim->run.time, dev = 0, decel;
+    while (sim->run.time - t0 < 0.5 * t_stop) test_step(sim, 1);
+    decel = (v0 - sim->balls.v[0][0]) / (sim->run.time - t0);
+    while (sim->run.time - t0 < 1.5 * t_stop) {
       test_step(sim, 1);
       double e1 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) +
                   sim->energy.strain + sim->energy.contact_dissipation;
@@ -514,7 +514,7 @@ test_rolling(void)
     }
     double dist = sim->balls.x[0][0] - x0, v = sim->balls.v[0][0], w = sim->balls.w[0][1];
     double ek = 0.7 * m * v0 * v0; /* of the rolling ball */
-    g_assert_cmpint(sim->contacts, ==, 1);
+    g_assert_cmpint(sim->stats.contacts, ==, 1);
     hdem_sim_free(sim);
     if (c < 2) {
       g_test_message("%s: deceleration %.6g m/s^2, 5/7 mu_r g = %.6g (%.2e); distance %.6g m, "

@@ -17,10 +17,10 @@ lab_run(HdemSim *sim, gint64 max_steps, gint64 every)
   const HdemMachineClass *mc = sim->machine_cls;
   g_assert_true(hdem_histories_sample(sim, &e));
   g_assert_no_error(e);
-  while (!sim->stop_requested && !mc->finished(sim->machine, sim)) {
-    g_assert_cmpint(sim->step, <, max_steps);
+  while (!sim->run.stop_requested && !mc->finished(sim->machine, sim)) {
+    g_assert_cmpint(sim->run.step, <, max_steps);
     test_step(sim, 1);
-    if (sim->step % every == 0) {
+    if (sim->run.step % every == 0) {
       g_assert_true(hdem_histories_sample(sim, &e));
       g_assert_no_error(e);
     }
@@ -32,8 +32,8 @@ lab_run(HdemSim *sim, gint64 max_steps, gint64 every)
 static double
 lab_result(const HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->results->len; k++) {
-    const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
+  for (guint k = 0; k < sim->measures.results->len; k++) {
+    const HdemResult *r = &g_array_index(sim->measures.results, HdemResult, k);
     if (strcmp(r->name, name) == 0) return r->value;
   }
   return NAN;
@@ -42,8 +42,8 @@ lab_result(const HdemSim *sim, const char *name)
 static const HdemHistory *
 lab_history(const HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->histories->len; k++) {
-    const HdemHistory *h = g_ptr_array_index(sim->histories, k);
+  for (guint k = 0; k < sim->measures.histories->len; k++) {
+    const HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     if (strcmp(h->name, name) == 0) return h;
   }
   g_assert_not_reached();
@@ -104,7 +104,7 @@ test_tensile(void)
   g_assert_cmpfloat(lab_result(sim, "broken_bonds"), >=, 1);
   g_assert_cmpfloat(bond, >=, 0);
   g_assert_cmpfloat(bond, <=, n - 2);
-  g_assert_true(sim->stop_requested);
+  g_assert_true(sim->run.stop_requested);
 
   /* the recorded stress history against the recorded extension, before the break */
   const HdemHistory *hs = lab_history(sim, "stress"), *he = lab_history(sim, "extension");
@@ -291,8 +291,8 @@ test_compression_roll(void)
     const HdemWall *base = hdem_walls_body(&sim->walls, hdem_walls_find(&sim->walls, "base"));
     double f_break = NAN;
     gint64 base_break = -1, rod_break = -1;
-    while (!sim->stop_requested && !sim->machine_cls->finished(sim->machine, sim)) {
-      g_assert_cmpint(sim->step, <, 100000);
+    while (!sim->run.stop_requested && !sim->machine_cls->finished(sim->machine, sim)) {
+      g_assert_cmpint(sim->run.step, <, 100000);
       test_step(sim, 1);
       if (isnan(f_break) && sim->bonds.breaks->len > 0) {
         f_break = ind->force[2];

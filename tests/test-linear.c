@@ -34,11 +34,11 @@ test_normal_impact(void)
   /* overlap crossings found by linear interpolation between steps */
   double prev = 2 * R - (sim->balls.x[1][0] - sim->balls.x[0][0]), t_in = NAN, t_out = NAN;
   for (int s = 0; s < 20000 && isnan(t_out); s++) {
-    double t0 = sim->time;
+    double t0 = sim->run.time;
     test_step(sim, 1);
     double ov = 2 * R - (sim->balls.x[1][0] - sim->balls.x[0][0]);
-    if (prev <= 0 && ov > 0) t_in = t0 + (sim->time - t0) * (-prev) / (ov - prev);
-    if (prev > 0 && ov <= 0) t_out = t0 + (sim->time - t0) * prev / (prev - ov);
+    if (prev <= 0 && ov > 0) t_in = t0 + (sim->run.time - t0) * (-prev) / (ov - prev);
+    if (prev > 0 && ov <= 0) t_out = t0 + (sim->run.time - t0) * prev / (prev - ov);
     prev = ov;
   }
   g_assert_false(isnan(t_in));
@@ -101,14 +101,14 @@ test_sliding(void)
   g_free(yaml);
   test_step(sim, 50000); /* settle on the plane (normal dashpot) */
   sim->balls.v[0][0] = v0;
-  double t0 = sim->time;
+  double t0 = sim->run.time;
   double t_slip = 2 * v0 / (7 * mu * 9.81); /* slip ends: rolling begins */
-  while (sim->time - t0 < 0.5 * t_slip) test_step(sim, 1);
-  double decel = (v0 - sim->balls.v[0][0]) / (sim->time - t0);
+  while (sim->run.time - t0 < 0.5 * t_slip) test_step(sim, 1);
+  double decel = (v0 - sim->balls.v[0][0]) / (sim->run.time - t0);
   g_test_message("slip deceleration %.6g m/s^2, mu g = %.6g (%.2e)", decel, mu * 9.81,
                  rel(decel, mu * 9.81));
   g_assert_cmpfloat(rel(decel, mu * 9.81), <, 0.01);
-  while (sim->time - t0 < 3 * t_slip) test_step(sim, 1);
+  while (sim->run.time - t0 < 3 * t_slip) test_step(sim, 1);
   g_test_message("rolling speed %.6g m/s, 5/7 v0 = %.6g (%.2e)", sim->balls.v[0][0], 5.0 / 7.0 * v0,
                  rel(sim->balls.v[0][0], 5.0 / 7.0 * v0));
   g_assert_cmpfloat(rel(sim->balls.v[0][0], 5.0 / 7.0 * v0), <, 0.01);
@@ -132,11 +132,11 @@ test_no_shear_spring(void)
                "machine: {plugin: scene, params: {\n"
                "  walls: [{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: w}],\n"
                "  balls: [{position: [0, 0, 0.99961 mm], radius: 1 mm, material: a}]}}\n");
-  sim->want_energy = TRUE;
+  sim->measures.want_energy = TRUE;
   test_step(sim, 20000); /* settle on the plane */
   sim->balls.v[0][0] = 0.2;
   test_step(sim, 20000); /* 4 ms: with a shear spring, mu g slows it by 0.016 m/s */
-  g_assert_cmpint(sim->contacts, ==, 1);
+  g_assert_cmpint(sim->stats.contacts, ==, 1);
   g_assert_cmpfloat(fabs(sim->balls.v[0][0] - 0.2), <, 1e-9);
   g_assert_cmpfloat(fabs(sim->balls.w[0][1]), <, 1e-9);
   g_assert_true(isfinite(sim->energy.strain) && sim->energy.strain > 0.0); /* the normal spring */
@@ -175,7 +175,7 @@ test_energy(void)
         rollings[c]);
     HdemSim *sim = test_sim(yaml);
     g_free(yaml);
-    sim->want_energy = TRUE;
+    sim->measures.want_energy = TRUE;
     GError *e = NULL;
     g_assert_true(hdem_sim_forces(sim, &e)); /* strain energy of the start */
     double e0 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) + sim->energy.strain;
@@ -186,7 +186,7 @@ test_energy(void)
       double e1 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) +
                   sim->energy.strain + sim->energy.contact_dissipation;
       e_max_dev = MAX(e_max_dev, fabs(e1 - e0));
-      min_contacts += sim->contacts;
+      min_contacts += sim->stats.contacts;
     }
     g_assert_cmpfloat(min_contacts, >, 1000); /* collisions did happen */
     /* relative to the kinetic energy the balls started with */
@@ -226,7 +226,7 @@ test_shear_history_rebuild(void)
       trace[run][s] = sim->balls.f[1][1];
     }
     /* ball 1 moved 0.01 m/s * t sideways; stuck contact, ks in series: 2e4 N/m */
-    double slide = 0.01 * sim->time;
+    double slide = 0.01 * sim->run.time;
     const double *x0 = sim->balls.x[0], *x1 = sim->balls.x[1], *f = sim->balls.f[1];
     double n[3], d = 0, fn = 0, ft2 = 0;
     for (int k = 0; k < 3; k++) d += (x1[k] - x0[k]) * (x1[k] - x0[k]);
@@ -272,7 +272,7 @@ roll_on_plane(const char *mats, const char *params, double v0, double t_half, do
       mats, params, R - ball_mass(R) * 9.81 / K);
   HdemSim *sim = test_sim(yaml);
   g_free(yaml);
-  sim->want_energy = want_energy;
+  sim->measures.want_energy = want_energy;
   test_step(sim, 2000); /* settle */
   /* rolling without slip about the contact point, at li = R - overlap / 2 below the centre */
   double li = 0.5 * (R + sim->balls.x[0][2]);
@@ -282,11 +282,11 @@ roll_on_plane(const char *mats, const char *params, double v0, double t_half, do
   g_assert_true(hdem_sim_forces(sim, &e));
   double e0 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) + sim->energy.strain +
               sim->energy.contact_dissipation;
-  double x0 = sim->balls.x[0][0], t0 = sim->time, dev = 0;
+  double x0 = sim->balls.x[0][0], t0 = sim->run.time, dev = 0;
   Roll r;
-  while (sim->time - t0 < t_half) test_step(sim, 1);
-  r.decel = (v0 - sim->balls.v[0][0]) / (sim->time - t0);
-  while (sim->time - t0 < t_end) {
+  while (sim->run.time - t0 < t_half) test_step(sim, 1);
+  r.decel = (v0 - sim->balls.v[0][0]) / (sim->run.time - t0);
+  while (sim->run.time - t0 < t_end) {
     test_step(sim, 1);
     if (want_energy) {
       double e1 = hdem_sim_kinetic_energy(sim) + hdem_sim_potential_energy(sim) +
@@ -297,7 +297,7 @@ roll_on_plane(const char *mats, const char *params, double v0, double t_half, do
   r.dist = sim->balls.x[0][0] - x0;
   r.v_end = sim->balls.v[0][0];
   r.w_end = sim->balls.w[0][1];
-  g_assert_cmpint(sim->contacts, ==, 1);
+  g_assert_cmpint(sim->stats.contacts, ==, 1);
   if (balance) *balance = dev / (0.5 * ball_mass(R) * v0 * v0 * 1.4); /* of the kinetic energy */
   hdem_sim_free(sim);
   return r;
@@ -335,7 +335,7 @@ pile_angle(double mu_r)
       "material: g}]}}\n",
       mu_r, mu_r);
   HdemSim *sim = test_sim(yaml);
-  while (sim->time < 0.35) test_step(sim, 1);
+  while (sim->run.time < 0.35) test_step(sim, 1);
   const HdemBalls *B = &sim->balls;
   double *r = g_new(double, B->n), zmax = 0;
   for (gint64 i = 0; i < B->n; i++) {

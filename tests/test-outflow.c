@@ -61,8 +61,9 @@ quantity(HdemSim *sim, const char *name)
 static gboolean
 recorded(HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->histories->len; k++)
-    if (strcmp(((HdemHistory *)g_ptr_array_index(sim->histories, k))->name, name) == 0) return TRUE;
+  for (guint k = 0; k < sim->measures.histories->len; k++)
+    if (strcmp(((HdemHistory *)g_ptr_array_index(sim->measures.histories, k))->name, name) == 0)
+      return TRUE;
   return FALSE;
 }
 
@@ -70,7 +71,7 @@ recorded(HdemSim *sim, const char *name)
 static gint64
 step_until_left(HdemSim *sim, gint64 count, double max_time)
 {
-  while (sim->host->outflow_count(sim) < count && sim->time < max_time) test_step(sim, 1);
+  while (sim->host->outflow_count(sim) < count && sim->run.time < max_time) test_step(sim, 1);
   return sim->host->outflow_count(sim);
 }
 
@@ -100,7 +101,7 @@ test_free_fall(void)
   g_assert_true(recorded(sim, "domain.mass"));
   double balance0 = quantity(sim, "energy.balance");
 
-  double t_exact = sqrt(2 * h / G), dt = sim->dt;
+  double t_exact = sqrt(2 * h / G), dt = sim->run.dt;
   g_assert_cmpint(step_until_left(sim, 1, 2 * t_exact), ==, 1);
   HdemOutflowRecord rec = record(sim, 0);
   g_test_message("left at t = %.9g s, analytic %.9g s, dt = %.3g s", rec.time, t_exact, dt);
@@ -149,7 +150,7 @@ test_cluster(void)
   double r = 2e-3, h = 0.05;
   HdemSim *sim = scene(bottom, chain_of_3);
   g_assert_cmpint(sim->bonds.n, ==, 2);
-  double t_com = sqrt(2 * h / G), t_low = sqrt(2 * (h - 2 * r) / G), dt = sim->dt;
+  double t_com = sqrt(2 * h / G), t_low = sqrt(2 * (h - 2 * r) / G), dt = sim->run.dt;
   g_assert_cmpint(step_until_left(sim, 1, 2 * t_com), ==, 1);
   HdemOutflowRecord rec = record(sim, 0);
   g_test_message("bonded chain left at %.6g s (centre of mass crosses at %.6g s)", rec.time, t_com);
@@ -169,7 +170,7 @@ test_cluster(void)
   /* broken: piece by piece, bottom ball first */
   sim = scene(bottom, chain_of_3);
   for (gint64 k = 0; k < sim->bonds.n; k++) sim->bonds.status[k] = 1;
-  hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
+  hdem_bonds_remove_broken(&sim->bonds, sim->run.time, sim->balls.id);
   g_assert_cmpint(sim->bonds.n, ==, 0);
   g_assert_cmpint(step_until_left(sim, 1, 2 * t_com), ==, 1);
   rec = record(sim, 0);
@@ -228,7 +229,7 @@ test_conservation(void)
   g_assert_cmpfloat(sum_balls, >, m0); /* union-mass clumps weigh less than their balls */
   gint64 steps = 0, n0 = sim->balls.n;
   double worst = 0.0;
-  while (sim->balls.n > 0 && sim->time < 0.2) {
+  while (sim->balls.n > 0 && sim->run.time < 0.2) {
     test_step(sim, 1);
     steps++;
     double passed = sim->host->outflow_mass(sim, -1, -1);
@@ -285,7 +286,7 @@ test_clump(void)
   double M = sim->clumps.mass[0];
   g_assert_cmpfloat(M, <, 3 * ball_mass(r)); /* the union, not the sum */
   g_assert_cmpfloat(rel(sim->host->domain_mass(sim), M), <, 1e-14);
-  double t_exact = sqrt(2 * h / G), dt = sim->dt;
+  double t_exact = sqrt(2 * h / G), dt = sim->run.dt;
   g_assert_cmpint(step_until_left(sim, 1, 2 * t_exact), ==, 1);
   HdemOutflowRecord rec = record(sim, 0);
   g_assert_cmpint(rec.kind, ==, HDEM_PIECE_CLUMP);
@@ -322,10 +323,10 @@ test_region(void)
   cyl.region.height = 20e-3;
   g_assert_cmpint(sim->host->outlet_add(sim, &cyl), ==, 1);
   g_assert_cmpint(sim->host->outlet_add(sim, &cyl), ==, -1); /* the name is taken */
-  g_clear_error(&sim->error);
+  g_clear_error(&sim->run.error);
   /* the cylinder (radius 8 mm) is inside the box: the moving ball leaves
    * through it at x > 8 mm, ~8 ms; the resting one stays */
-  double dt = sim->dt;
+  double dt = sim->run.dt;
   g_assert_cmpint(step_until_left(sim, 1, 0.05), ==, 1);
   HdemOutflowRecord rec = record(sim, 0);
   g_assert_cmpint(rec.outlet, ==, 1);

@@ -77,7 +77,7 @@ test_clump_spin(void)
   g_assert_cmpmem(C->L[0], sizeof L0, L0, sizeof L0);
   double wn = sqrt(w0[0] * w0[0] + w0[1] * w0[1] + w0[2] * w0[2]);
   g_test_message("spin: |w| wandered by %.3g of itself over %g rad of rotation; energy %.3g",
-                 wander / wn, wn * sim->time, edev / e0);
+                 wander / wn, wn * sim->run.time, edev / e0);
   g_assert_cmpfloat(wander / wn, >, 0.05); /* really tumbling, not a trivial spin */
   g_assert_cmpfloat(edev / e0, <, 1e-3);
   hdem_sim_free(sim);
@@ -155,7 +155,7 @@ test_release(void)
   g_assert_cmpint(sim->clumps.n, ==, 3);
   g_assert_cmpint(sim->bonds.n, ==, 0);
   gint64 per = sim->balls.n / 3;
-  while (sim->time < 0.0012) test_step(sim, 1);
+  while (sim->run.time < 0.0012) test_step(sim, 1);
   g_assert_cmpint(sim->bonds.n, >, 3 * per); /* rings, layers and along the axis */
   g_assert_true(sim->clumps.released[0] && sim->clumps.released[2]);
   for (gint64 i = 0; i < sim->balls.n; i++) {
@@ -193,7 +193,7 @@ test_growth_friction(void)
   test_step(sim, 200); /* 4.5 ms: both have grown */
   g_assert_true(hdem_materials_get(&sim->materials, 0, "friction", &mu));
   g_assert_cmpfloat(mu, ==, 0.5);
-  g_assert_cmpint(sim->growths->len, ==, 0);
+  g_assert_cmpint(sim->build.growths->len, ==, 0);
   hdem_sim_free(sim);
   /* a growth that keeps the material's friction */
   sim =

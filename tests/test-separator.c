@@ -45,8 +45,8 @@ sep_yaml(const char *params, const char *duration)
 static double
 sep_result(const HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->results->len; k++) {
-    const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
+  for (guint k = 0; k < sim->measures.results->len; k++) {
+    const HdemResult *r = &g_array_index(sim->measures.results, HdemResult, k);
     if (strcmp(r->name, name) == 0) return r->value;
   }
   return NAN;
@@ -79,11 +79,11 @@ test_motion(void)
     gint32 deck = hdem_walls_find(&sim->walls, "separator");
     g_assert_cmpint(deck, >=, 0);
     /* still before settle_time */
-    while (sim->time < settle - 0.5 * sim->dt) test_step(sim, 1);
+    while (sim->run.time < settle - 0.5 * sim->run.dt) test_step(sim, 1);
     const HdemWall *b = hdem_walls_body(&sim->walls, deck);
     for (int k = 0; k < 3; k++) g_assert_cmpfloat(fabs(b->d[k]), <, 1e-15);
-    while (sim->time < settle + quarter - 0.5 * sim->dt) test_step(sim, 1);
-    double tau = sim->time - settle, D[3];
+    while (sim->run.time < settle + quarter - 0.5 * sim->run.dt) test_step(sim, 1);
+    double tau = sim->run.time - settle, D[3];
     if (reading) { /* thesis: velocity amplitude A (m/s) */
       D[0] = A / w * sin(w * tau);
       D[1] = D[0];
@@ -141,11 +141,11 @@ test_screening(void)
   double feed = 0;
   for (gint64 i = 0; i < sim->balls.n; i++) feed += sim->balls.mass[i];
   gint64 n0 = sim->balls.n;
-  while (sim->time < settle - 0.5 * sim->dt) test_step(sim, 1);
+  while (sim->run.time < settle - 0.5 * sim->run.dt) test_step(sim, 1);
   double still_fibre = sep_quantity(sim, "mass_passed.fibre_A");
   double still_chaff = sep_quantity(sim, "mass_passed.fibre_chaff");
   double still_screen = sep_quantity(sim, "mass_on_screen");
-  while (sim->time < run - 0.5 * sim->dt) test_step(sim, 1);
+  while (sim->run.time < run - 0.5 * sim->run.dt) test_step(sim, 1);
   sep_summarize(sim);
   double F = sep_result(sim, "feed_mass"), passed = sep_result(sim, "mass_passed");
   double retained = sep_result(sim, "mass_retained");
@@ -229,13 +229,13 @@ test_oversize(void)
   HdemSim *sim = test_sim(yaml);
   g_free(yaml);
   gint64 n0 = sim->balls.n;
-  test_step(sim, (gint64)ceil(0.2 / sim->dt));
+  test_step(sim, (gint64)ceil(0.2 / sim->run.dt));
   sep_summarize(sim);
   double F = sep_result(sim, "feed_mass"), passed = sep_result(sim, "mass_passed");
   double retained = sep_result(sim, "mass_retained");
   g_test_message("oversize: %" G_GINT64_FORMAT " balls of 22-26 mm, feed %.4g g, after %.3g s "
                  "passed %.3g g, retained %.4g g, on the screen %" G_GINT64_FORMAT " balls",
-                 n0, 1e3 * F, sim->time, 1e3 * passed, 1e3 * retained, sim->balls.n);
+                 n0, 1e3 * F, sim->run.time, 1e3 * passed, 1e3 * retained, sim->balls.n);
   g_assert_cmpint(n0, >=, 3);
   g_assert_cmpfloat(passed, ==, 0);
   g_assert_cmpfloat(rel(retained, F), <, 1e-12);
@@ -297,13 +297,13 @@ test_pile(void)
   g_assert_cmpfloat(zmax, <=, base + h + 1e-12);
   /* lower than the 60 mm fibres' reach through a 20 mm opening: none can stand up */
   g_assert_cmpfloat(h, <, 0.06 * sin(G_PI / 3));
-  while (sim->time < settle - 0.5 * sim->dt) test_step(sim, 1);
+  while (sim->run.time < settle - 0.5 * sim->run.dt) test_step(sim, 1);
   double top = 0;
   for (gint64 i = 0; i < sim->balls.n; i++) {
     lowest = MIN(lowest, sim->balls.x[i][2] - z_screen);
     top = MAX(top, sim->balls.x[i][2] + sim->balls.radius[i] - base);
   }
-  while (sim->time < settle + 0.02 - 0.5 * sim->dt) test_step(sim, 1);
+  while (sim->run.time < settle + 0.02 - 0.5 * sim->run.dt) test_step(sim, 1);
   sep_summarize(sim);
   double F = sep_result(sim, "feed_mass");
   g_test_message("pile settled on the still screen: passed %.4g when the deck started, %.4g "

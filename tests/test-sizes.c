@@ -355,7 +355,7 @@ fill_sim(int seed, const char *size)
 /* Fills through the scene machine: `size: {distribution: uniform}` draws the
  * radii and positions of `radius` / `radius_max` bit for bit; a distribution
  * is reproducible from the seed and changes with it; a porosity fill's count
- * follows the distribution's mean r^3; sim->fills (summary.json) holds what
+ * follows the distribution's mean r^3; sim->build.fills (summary.json) holds what
  * was asked and what was drawn. */
 static void
 test_scene_fills(void)
@@ -377,8 +377,8 @@ test_scene_fills(void)
   HdemSim *c = fill_sim(6, lognormal);
   g_assert_cmpmem(a->balls.radius, 800 * sizeof(double), b->balls.radius, 800 * sizeof(double));
   g_assert_true(memcmp(a->balls.radius, c->balls.radius, 800 * sizeof(double)) != 0);
-  g_assert_cmpint(a->fills->len, ==, 1);
-  const HdemFill *f = &g_array_index(a->fills, HdemFill, 0);
+  g_assert_cmpint(a->build.fills->len, ==, 1);
+  const HdemFill *f = &g_array_index(a->build.fills, HdemFill, 0);
   g_assert_cmpint(f->size.kind, ==, HDEM_SIZE_LOGNORMAL);
   g_assert_cmpint(f->placed, ==, 800);
   double sum = 0;
@@ -403,7 +403,7 @@ test_scene_fills(void)
                   " fractions: [1, 1], by: mass}");
   double er3 = (1.0 / 1e-9 * 1e-9 + 1.0 / 8e-9 * 8e-9) / (1.0 / 1e-9 + 1.0 / 8e-9);
   gint64 want = llround(0.1 * 0.06 * 0.06 * 0.06 / (4.0 / 3.0 * G_PI * er3));
-  f = &g_array_index(a->fills, HdemFill, 0);
+  f = &g_array_index(a->build.fills, HdemFill, 0);
   g_test_message("porosity fill: %" G_GINT64_FORMAT " balls (formula %" G_GINT64_FORMAT ")",
                  f->placed, want);
   g_assert_cmpint(f->count, ==, want);

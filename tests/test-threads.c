@@ -49,10 +49,10 @@ run(int threads)
 {
   hdem_set_default_threads(threads);
   HdemSim *sim = test_sim(yaml);
-  g_assert_cmpint(sim->threads, ==, threads);
-  sim->want_energy = TRUE;
+  g_assert_cmpint(sim->run.threads, ==, threads);
+  sim->measures.want_energy = TRUE;
   test_step(sim, test_light() ? 300 : 600); /* light (sanitizer) mode: fewer steps */
-  State s = {sim->balls.n, sim->bonds.n, sim->bonds.breaks->len, sim->contacts};
+  State s = {sim->balls.n, sim->bonds.n, sim->bonds.breaks->len, sim->stats.contacts};
   s.x = g_memdup2(sim->balls.x, sizeof(double[3]) * (gsize)s.n);
   s.v = g_memdup2(sim->balls.v, sizeof(double[3]) * (gsize)s.n);
   s.w = g_memdup2(sim->balls.w, sizeof(double[3]) * (gsize)s.n);

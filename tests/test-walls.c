@@ -42,7 +42,7 @@ test_vibration(void)
   double worst_d = 0, worst_v = 0, worst_prim = 0;
   for (int s = 0; s < 50; s++) {
     test_step(sim, 1000);
-    double t = sim->time, D[3] = {0}, V[3] = {0};
+    double t = sim->run.time, D[3] = {0}, V[3] = {0};
     for (int k = 0; k < 2; k++) {
       D[0] += A[k] * (sin(w[k] * t + p[k]) - sin(p[k]));
       V[0] += A[k] * w[k] * cos(w[k] * t + p[k]);
@@ -86,9 +86,9 @@ test_rotation_ramp(void)
   gint32 rod = hdem_walls_find(&sim->walls, "rod");
   test_step(sim, 500);
   const HdemWall *b = hdem_walls_body(&sim->walls, rod);
-  g_assert_cmpfloat(fabs(b->w[2] - Omega * sim->time / ramp), <, 1e-9 * Omega);
+  g_assert_cmpfloat(fabs(b->w[2] - Omega * sim->run.time / ramp), <, 1e-9 * Omega);
   test_step(sim, 2500);
-  double t = sim->time, theta = Omega * (t - ramp / 2);
+  double t = sim->run.time, theta = Omega * (t - ramp / 2);
   const HdemPrimitive *prim = &g_array_index(sim->walls.prims, HdemPrimitive, b->first_prim);
   double err = hypot(prim->p[0] - 0.01 * cos(theta), prim->p[1] - 0.01 * sin(theta));
   err = MAX(err, hypot(prim->u[0] - 0.05 * cos(theta), prim->u[1] - 0.05 * sin(theta)));
@@ -127,10 +127,10 @@ test_rotor_impact(void)
   for (gint64 s = 0; s < 2000000 && isnan(t_out); s++) {
     test_step(sim, 1);
     double P = -b->torque[2] * b->w[2];
-    torque_work += 0.5 * (prev + P) * sim->dt;
+    torque_work += 0.5 * (prev + P) * sim->run.dt;
     prev = P;
-    if (b->contacts && isnan(t_in)) t_in = sim->time;
-    if (!b->contacts && !isnan(t_in)) t_out = sim->time;
+    if (b->contacts && isnan(t_in)) t_in = sim->run.time;
+    if (!b->contacts && !isnan(t_in)) t_out = sim->run.time;
   }
   g_assert_false(isnan(t_out));
   test_step(sim, 10);
@@ -567,15 +567,15 @@ test_stl_degenerate_and_motion(void)
   const HdemWall *b = hdem_walls_body(&sim->walls, hdem_walls_find(&sim->walls, "floor"));
   g_assert_cmpuint(b->n_prims, ==, 2);
   gboolean warned = FALSE;
-  for (guint k = 0; k < sim->warnings->len; k++) {
-    const char *w = g_ptr_array_index(sim->warnings, k);
+  for (guint k = 0; k < sim->measures.warnings->len; k++) {
+    const char *w = g_ptr_array_index(sim->measures.warnings, k);
     g_test_message("warning: %s", w);
     warned |= strstr(w, "sq.stl") && strstr(w, "dropped 1 of its 3 triangles: zero area") &&
               strstr(w, "test.yaml:6:");
   }
   g_assert_true(warned);
   test_step(sim, 1000);
-  double t = sim->time, th = 10 * t;
+  double t = sim->run.time, th = 10 * t;
   const HdemPrimitive *p = &g_array_index(sim->walls.prims, HdemPrimitive, b->first_prim);
   /* corner p of the first triangle: (-50, -50, 0) mm turned by th, lowered by 0.01 t */
   double ex = -0.05 * cos(th) + 0.05 * sin(th), ey = -0.05 * sin(th) - 0.05 * cos(th);
@@ -807,7 +807,7 @@ test_cone_slide(void)
     worst_n = MAX(worst_n, rel(N, mg * sin(theta)));
     worst_d = MAX(worst_d, fabs(dist - d0));
   }
-  double t = sim->time, want = 0.5 * 9.81 * cos(theta) * t * t;
+  double t = sim->run.time, want = 0.5 * 9.81 * cos(theta) * t * t;
   double dx[3] = {sim->balls.x[0][0] - x0[0], sim->balls.x[0][1] - x0[1],
                   sim->balls.x[0][2] - x0[2]};
   /* down the generatrix: (-sin theta, -cos theta) in the half-plane at azimuth 0.3 */

@@ -68,7 +68,7 @@ hdem_sim_bond_touching(HdemSim *sim, gint16 type, const gint64 *balls, gint64 n,
   g_free(head);
   g_free(next);
   g_free(cell);
-  if (installed) sim->dt_stale = TRUE; /* bond stiffness enters the time step */
+  if (installed) sim->run.dt_stale = TRUE; /* bond stiffness enters the time step */
   return installed;
 }
 

@@ -254,8 +254,8 @@ factory_entry(HdemSim *sim, const HdemNode *item, guint index, gboolean build, G
             "factory name '%s': use letters, digits, '_' and '-' (it names the "
             "factory.<name>.mass history)",
             f->name);
-  for (guint k = 0; sim->factories && k < sim->factories->len; k++)
-    if (strcmp(((Factory *)g_ptr_array_index(sim->factories, k))->name, f->name) == 0)
+  for (guint k = 0; sim->build.factories && k < sim->build.factories->len; k++)
+    if (strcmp(((Factory *)g_ptr_array_index(sim->build.factories, k))->name, f->name) == 0)
       FAIL_AT(hdem_node_lookup(item, "name"), "a factory named '%s' exists already: rename one",
               f->name);
   gboolean has_mass = !isnan(s.mass_rate), has_count = !isnan(s.count_rate);
@@ -343,7 +343,7 @@ factory_entry(HdemSim *sim, const HdemNode *item, guint index, gboolean build, G
     escape_box_add(sim, &f->region);
     HdemDtProbe p = {f->sizes.rmin, f->density * 4.0 / 3.0 * G_PI * pow(f->sizes.rmin, 3),
                      f->material};
-    g_array_append_val(sim->dt_probes, p);
+    g_array_append_val(sim->run.dt_probes, p);
     char *q = g_strdup_printf("factory.%s.mass", f->name);
     hdem_quantity_add(sim, q, "kg", 1, HDEM_QUANTITY_RECORD, mass_fn, f);
     g_free(q);
@@ -358,9 +358,9 @@ done:
     factory_free(f);
     return FALSE;
   }
-  if (!sim->factories) sim->factories = g_ptr_array_new_with_free_func(factory_free);
-  g_ptr_array_add(sim->factories, f);
-  sim->factories_step = factories_step;
+  if (!sim->build.factories) sim->build.factories = g_ptr_array_new_with_free_func(factory_free);
+  g_ptr_array_add(sim->build.factories, f);
+  sim->build.factories_step = factories_step;
   return TRUE;
 }
 
@@ -444,7 +444,7 @@ grid_for(HdemSphereGrid *g, const HdemSim *sim, const Factory *f)
 static gboolean
 factory_insert(HdemSim *sim, Factory *f, GArray *cands, GArray *scratch, GError **error)
 {
-  double due = due_at(f, sim->time);
+  double due = due_at(f, sim->run.time);
   if (!wants_ball(f, due)) {
     f->s.owed = due - (f->by_mass ? f->s.mass : (double)f->s.count);
     return TRUE;
@@ -483,8 +483,9 @@ factory_insert(HdemSim *sim, Factory *f, GArray *cands, GArray *scratch, GError 
     HdemBalls *B = &sim->balls;
     double m = B->mass[i], v2 = hdem_dot3(B->v[i], B->v[i]), w2 = hdem_dot3(B->w[i], B->w[i]);
     /* it touches nothing: gravity is its whole force until the next evaluation */
-    for (int k = 0; k < 3; k++) B->f[i][k] = m * sim->gravity[k];
-    sim->energy.inflow += 0.5 * m * v2 + 0.5 * B->inertia[i] * w2 - m * hdem_dot3(sim->gravity, x);
+    for (int k = 0; k < 3; k++) B->f[i][k] = m * sim->solver.gravity[k];
+    sim->energy.inflow +=
+        0.5 * m * v2 + 0.5 * B->inertia[i] * w2 - m * hdem_dot3(sim->solver.gravity, x);
     hdem_sphere_grid_add(&grid, x, r);
     f->s.count++;
     f->s.mass += m;
@@ -501,7 +502,7 @@ factory_insert(HdemSim *sim, Factory *f, GArray *cands, GArray *scratch, GError 
                   "factory '%s' falls behind at t = %g s: %.4g balls (%.4g kg) due are not in, "
                   "its region has no room for them (see factory.%s.owed_mass in the results); "
                   "enlarge the region, lower the rate or let the balls leave it faster",
-                  f->name, sim->time, owed_balls, owed_balls * f->mean_mass, f->name);
+                  f->name, sim->run.time, owed_balls, owed_balls * f->mean_mass, f->name);
   }
   return ok;
 }
@@ -518,8 +519,8 @@ factories_step(HdemSim *sim, GError **error)
   GArray *cands = g_array_new(FALSE, FALSE, sizeof(int32_t));
   GArray *scratch = g_array_new(FALSE, FALSE, sizeof(int32_t));
   gboolean ok = TRUE;
-  for (guint k = 0; ok && k < sim->factories->len; k++)
-    ok = factory_insert(sim, g_ptr_array_index(sim->factories, k), cands, scratch, error);
+  for (guint k = 0; ok && k < sim->build.factories->len; k++)
+    ok = factory_insert(sim, g_ptr_array_index(sim->build.factories, k), cands, scratch, error);
   g_array_free(cands, TRUE);
   g_array_free(scratch, TRUE);
   return ok;
@@ -530,10 +531,10 @@ factories_step(HdemSim *sim, GError **error)
 void
 hdem_factories_summarize(HdemSim *sim)
 {
-  if (!sim->factories) return;
-  for (guint k = 0; k < sim->factories->len; k++) {
-    const Factory *f = g_ptr_array_index(sim->factories, k);
-    double due = due_at(f, sim->time);
+  if (!sim->build.factories) return;
+  for (guint k = 0; k < sim->build.factories->len; k++) {
+    const Factory *f = g_ptr_array_index(sim->build.factories, k);
+    double due = due_at(f, sim->run.time);
     double due_mass = f->by_mass ? due : due * f->mean_mass;
     double owed_mass = f->by_mass ? f->s.owed : f->s.owed * f->mean_mass;
     struct {

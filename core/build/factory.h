@@ -3,7 +3,7 @@
  * that overlap no ball and no wall, as LIGGGHTS's fix insert, EDEM's
  * factories and Yade's generators do.
  *
- * At the end of every step (after outlets and removals, HdemSim.factories_step)
+ * At the end of every step (after outlets and removals, HdemSim.build.factories_step)
  * each active factory computes what is due since its start, rate x elapsed
  * time (capped by its total), and inserts what it owes: count_rate: the
  * whole balls due; mass_rate: balls while the inserted mass falls short of

@@ -113,7 +113,7 @@ hdem_generate(HdemSim *sim, HdemGenerate *g, GError **error)
   return ok;
 }
 
-/* What a fill asked for and made, for summary.json (sim->fills). */
+/* What a fill asked for and made, for summary.json (sim->build.fills). */
 static void
 record_fill(HdemSim *sim, const HdemGenerate *g, const HdemSizeSampler *sizes, gint64 count,
             double *drawn)
@@ -132,7 +132,7 @@ record_fill(HdemSim *sim, const HdemGenerate *g, const HdemSizeSampler *sizes, g
   f.placed = g->placed;
   hdem_size_expected(sizes, &f.expected);
   hdem_size_sample_stats(drawn, g->placed, &f.achieved);
-  g_array_append_val(sim->fills, f);
+  g_array_append_val(sim->build.fills, f);
 }
 
 static gboolean
@@ -219,8 +219,15 @@ fill(HdemSim *sim, HdemGenerate *g, const HdemSizeSampler *sizes, double volume,
   hdem_sphere_grid_clear(&grid);
   if (ok && factor > 1.0 && g->placed > 0) {
     /* the balls were placed small: back to full size, at once or over expand_time */
-    HdemGrowth gr = {sim->balls.id[g->first],  g->placed,   factor, sim->time, g->expand_time,
-                     g_new(double, g->placed), g->material, NAN,    NAN};
+    HdemGrowth gr = {sim->balls.id[g->first],
+                     g->placed,
+                     factor,
+                     sim->run.time,
+                     g->expand_time,
+                     g_new(double, g->placed),
+                     g->material,
+                     NAN,
+                     NAN};
     if (HDEM_STRUCT_HAS(g, HdemGenerate, growth_friction)) gr.friction = g->growth_friction;
     for (gint64 b = 0; b < g->placed; b++) gr.radius[b] = sim->balls.radius[g->first + b] * factor;
     if (g->expand_time > 0) {
@@ -381,7 +388,7 @@ hdem_place(HdemSim *sim, HdemPlace *p, GError **error)
       ok = FALSE;
       break;
     }
-    gint64 cluster = p->as == HDEM_AS_BALLS ? -1 : sim->next_cluster++;
+    gint64 cluster = p->as == HDEM_AS_BALLS ? -1 : sim->build.next_cluster++;
     for (gsize k = 0; k < shape.n && ok; k++) {
       HdemBallInit init = {sizeof init};
       memcpy(init.position, x[k], sizeof init.position);

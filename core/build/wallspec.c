@@ -621,7 +621,7 @@ wall_entry(HdemSim *sim, const HdemNode *item, guint k, const char **last_name, 
       HdemWall *w = hdem_walls_body(&sim->walls, body);
       memcpy(w->v, s.velocity, sizeof w->v);
       memcpy(w->w, s.angular_velocity, sizeof w->w);
-      if (m) hdem_walls_set_motion(&sim->walls, body, m, sim->time);
+      if (m) hdem_walls_set_motion(&sim->walls, body, m, sim->run.time);
       hdem_models_use_material(sim, s.material, TRUE);
     }
   }

@@ -425,8 +425,8 @@ print_quantities(const HdemRegistry *reg, gboolean markdown)
   hdem_quantities_register_builtin(sim);
   hdem_outflow_publish(sim);
   GPtrArray *qs = g_ptr_array_new();
-  for (guint k = 0; k < sim->quantities->len; k++)
-    g_ptr_array_add(qs, g_ptr_array_index(sim->quantities, k));
+  for (guint k = 0; k < sim->measures.quantities->len; k++)
+    g_ptr_array_add(qs, g_ptr_array_index(sim->measures.quantities, k));
   g_ptr_array_sort(qs, quantity_cmp);
   if (markdown)
     printf("\n## Quantities\n\nWhat `histories[i].quantity` may name. The host publishes these "

@@ -584,7 +584,8 @@ rebuild(HdemSim *sim, GError **error)
   add_clumps(sim, in_clumps);
   buffers_free(out_clumps, n);
   buffers_free(in_clumps, n);
-  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) hdem_sim_sort_balls(sim);
+  if (sim->solver.sort_every > 0 && sim->nb.builds % sim->solver.sort_every == 0)
+    hdem_sim_sort_balls(sim);
   d->n_owned = B->n;
   gint64 moved = 0; /* balls that arrived here */
   for (int r = 0; r < n; r++) moved += (gint64)(in_balls[r]->len / sizeof(BallRecord));
@@ -621,7 +622,7 @@ rebuild(HdemSim *sim, GError **error)
     g_set_error(
         error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
         "domain decomposition: another rank failed in the rebuild at step %" G_GINT64_FORMAT,
-        sim->step);
+        sim->run.step);
     ok = FALSE;
   }
 
@@ -650,7 +651,7 @@ rebuild(HdemSim *sim, GError **error)
   if (d->debug && d->rank == 0)
     g_printerr("hempdem: domain: step %" G_GINT64_FORMAT ": rebuilt, %g balls moved to another "
                "rank, %g bonds across ranks\n",
-               sim->step, totals[1], totals[2]);
+               sim->run.step, totals[1], totals[2]);
 
   buffers_free(o.balls, n), buffers_free(o.pairs, n), buffers_free(o.walls, n);
   buffers_free(o.bonds, n);
@@ -669,7 +670,7 @@ hdem_domain_note_breaks(HdemSim *sim)
     if (Bd->status[k] && Bd->j[k] >= d->n_owned)
       g_printerr("hempdem: domain: step %" G_GINT64_FORMAT ": bond %" G_GINT64_FORMAT
                  "-%" G_GINT64_FORMAT " broke across ranks (on rank %d)\n",
-                 sim->step, (gint64)sim->balls.id[Bd->i[k]], (gint64)sim->balls.id[Bd->j[k]],
+                 sim->run.step, (gint64)sim->balls.id[Bd->i[k]], (gint64)sim->balls.id[Bd->j[k]],
                  d->rank);
 }
 
@@ -749,7 +750,7 @@ debug_check(HdemSim *sim, GError **error)
   ok = hdem_mpi_all(why == NULL);
   if (!ok)
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                "domain decomposition check failed at step %" G_GINT64_FORMAT ": %s", sim->step,
+                "domain decomposition check failed at step %" G_GINT64_FORMAT ": %s", sim->run.step,
                 why ? why : "(see rank 0)");
   g_free(why);
   return ok;
@@ -872,7 +873,7 @@ hdem_domain_begin_forces(HdemSim *sim, GError **error)
   if (rebuilt) {
     if (!rebuild(sim, error)) return -1;
   } else { /* the ghosts' positions and velocities from their owners */
-    gboolean growing = sim->growths->len > 0; /* the same on every rank */
+    gboolean growing = sim->build.growths->len > 0; /* the same on every rank */
     ghost_exchange(sim, FALSE, growing ? 11 : 9, pack_motion, unpack_motion, growing ? sim : NULL);
   }
   if (d->debug && !debug_check(sim, error)) return -1;

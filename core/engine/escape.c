@@ -55,7 +55,7 @@ hdem_escape_check(HdemSim *sim)
     n += out;
   }
   e->now = n;
-  if (n > 0 && isnan(e->first_time)) e->first_time = sim->time;
+  if (n > 0 && isnan(e->first_time)) e->first_time = sim->run.time;
   e->max = MAX(e->max, n);
 }
 

@@ -3,7 +3,7 @@
  * factory that a resume must restore, and the smallest balls they will make
  * (for the automatic time step). The factories themselves, their parsing
  * and the insertion live in build/factory.c, which the step loop calls
- * through HdemSim.factories_step. */
+ * through HdemSim.build.factories_step. */
 #pragma once
 
 #include <glib.h>

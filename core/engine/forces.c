@@ -160,10 +160,10 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
   double *mix = b->mix, *miy = b->miy, *miz = b->miz, *mjx = b->mjx, *mjy = b->mjy, *mjz = b->mjz,
          *energy = b->energy;
   if (!moments) b->mix = b->miy = b->miz = b->mjx = b->mjy = b->mjz = NULL;
-  if (!sim->want_energy) b->energy = NULL;
+  if (!sim->measures.want_energy) b->energy = NULL;
   memset(bb->status, 0, sizeof(int32_t) * n);
-  b->dt = sim->at_rest ? 0.0 : sim->dt;
-  b->time = sim->time;
+  b->dt = sim->run.at_rest ? 0.0 : sim->run.dt;
+  b->time = sim->run.time;
   HdemCrashFrame saved = hdem_crash_enter(m->plugin, "compute");
   m->cls->compute(m->self, b);
   hdem_crash_leave(saved);
@@ -222,7 +222,7 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
         s[5] = Tj[2] - Ti[2] + (moments ? miz[c] : 0.0);
       }
     }
-    if (sim->want_energy) *estore += energy[c];
+    if (sim->measures.want_energy) *estore += energy[c];
     if (t->kind == ENTRY_BOND)
       sums->bond_released += b->dissipation[c];
     else
@@ -257,7 +257,8 @@ neighbor_update(HdemSim *sim)
     hdem_neighbor_build_walls(&sim->nb, &sim->balls, &sim->walls);
     return FALSE; /* the pair list, and so the time step's basis, is unchanged */
   }
-  if (sim->sort_every > 0 && sim->nb.builds % sim->sort_every == 0) hdem_sim_sort_balls(sim);
+  if (sim->solver.sort_every > 0 && sim->nb.builds % sim->solver.sort_every == 0)
+    hdem_sim_sort_balls(sim);
   hdem_sim_rebuild_lists(sim, hdem_sim_ball_index);
   return TRUE;
 }
@@ -278,7 +279,7 @@ note_ratio(HdemSim *sim, ForceSums *sums, double ratio)
   sums->contacts++;
   if (ratio > sums->max_ratio) sums->max_ratio = ratio;
   sums->sum_ratio += ratio;
-  if (ratio > sim->max_overlap_warn) sums->over++;
+  if (ratio > sim->solver.max_overlap_warn) sums->over++;
 }
 
 static void
@@ -323,11 +324,11 @@ pack_balls(HdemSim *sim)
   }
   gint64 nr;
   const gint64 *r = hdem_sim_ball_ranges(sim, &nr);
-  if (!r || sim->threads == 1) {
+  if (!r || sim->run.threads == 1) {
     pack_rows(sim, 0, B->n);
     return;
   }
-#pragma omp parallel for schedule(static) num_threads(sim->threads)
+#pragma omp parallel for schedule(static) num_threads(sim->run.threads)
   for (gint64 c = 0; c < nr; c++) pack_rows(sim, r[c], r[c + 1]);
 }
 
@@ -396,7 +397,7 @@ init_rows(HdemSim *sim, gint64 r0, gint64 r1)
   for (gint64 i = r0; i < r1; i++) {
     double m = i < sim->ghosts_from ? B->mass[i] : 0.0; /* a ghost's gravity is its owner's */
     for (int k = 0; k < 3; k++) {
-      B->f[i][k] = m * sim->gravity[k];
+      B->f[i][k] = m * sim->solver.gravity[k];
       B->t[i][k] = 0.0;
     }
   }
@@ -787,7 +788,7 @@ run_phase(HdemSim *sim, PhaseFn fn, const GArray *bounds, ForceSums *total, cons
   gint64 chunks = (gint64)bounds->len - 1;
   const gint64 *b = (const gint64 *)bounds->data;
   if (chunks <= 0) return;
-  if (pass->stiffness || chunks == 1 || sim->threads == 1) {
+  if (pass->stiffness || chunks == 1 || sim->run.threads == 1) {
     for (gint64 c = 0; c < chunks; c++) {
       ForceSums part = {0};
       fn(sim, b[c], b[c + 1], 0, &part, pass);
@@ -796,7 +797,7 @@ run_phase(HdemSim *sim, PhaseFn fn, const GArray *bounds, ForceSums *total, cons
     return;
   }
   ForceSums *part = g_new0(ForceSums, chunks);
-#pragma omp parallel num_threads(sim->threads)
+#pragma omp parallel num_threads(sim->run.threads)
   {
     int tid = hdem_thread_id();
 #pragma omp for schedule(static)
@@ -961,7 +962,7 @@ gather(HdemSim *sim)
   hdem_bonds_index(&sim->bonds, sim->balls.n);
   gint64 chunks = (gint64)sim->work.chunks_pairs->len - 1;
   const gint64 *b = (const gint64 *)sim->work.chunks_pairs->data;
-#pragma omp parallel for schedule(static) num_threads(sim->threads) if (chunks > 1)
+#pragma omp parallel for schedule(static) num_threads(sim->run.threads) if (chunks > 1)
   for (gint64 c = 0; c < chunks; c++) gather_rows(sim, b[c], b[c + 1]);
 }
 
@@ -971,7 +972,7 @@ gather_clumps(HdemSim *sim)
 {
   HdemBalls *B = &sim->balls;
   HdemClumps *C = &sim->clumps;
-#pragma omp parallel for schedule(static) num_threads(sim->threads) if (C->n > 256)
+#pragma omp parallel for schedule(static) num_threads(sim->run.threads) if (C->n > 256)
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
     double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
@@ -980,15 +981,16 @@ gather_clumps(HdemSim *sim)
       if (i < 0) continue;
       /* the member's gravity is replaced by the clump's, M g at the centre of mass */
       double mi = B->mass[i];
-      double f[3] = {B->f[i][0] - mi * sim->gravity[0], B->f[i][1] - mi * sim->gravity[1],
-                     B->f[i][2] - mi * sim->gravity[2]};
+      double f[3] = {B->f[i][0] - mi * sim->solver.gravity[0],
+                     B->f[i][1] - mi * sim->solver.gravity[1],
+                     B->f[i][2] - mi * sim->solver.gravity[2]};
       double r[3] = {B->x[i][0] - C->x[c][0], B->x[i][1] - C->x[c][1], B->x[i][2] - C->x[c][2]};
       F[0] += f[0], F[1] += f[1], F[2] += f[2];
       T[0] += B->t[i][0] + r[1] * f[2] - r[2] * f[1];
       T[1] += B->t[i][1] + r[2] * f[0] - r[0] * f[2];
       T[2] += B->t[i][2] + r[0] * f[1] - r[1] * f[0];
     }
-    for (int k = 0; k < 3; k++) C->f[c][k] = F[k] + C->mass[c] * sim->gravity[k];
+    for (int k = 0; k < 3; k++) C->f[c][k] = F[k] + C->mass[c] * sim->solver.gravity[k];
     memcpy(C->t[c], T, sizeof T);
   }
 }
@@ -1000,9 +1002,9 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   double t0 = hdem_clock();
   int rebuilt = sim->domain ? hdem_domain_begin_forces(sim, error) : neighbor_update(sim);
   if (rebuilt < 0) return FALSE;
-  if (rebuilt && sim->nonlinear && sim->dt_mode == HDEM_DT_AUTO && sim->step > 0)
-    sim->dt_stale = TRUE;
-  sim->phase.neighbor += hdem_clock() - t0;
+  if (rebuilt && sim->nonlinear && sim->solver.dt_mode == HDEM_DT_AUTO && sim->run.step > 0)
+    sim->run.dt_stale = TRUE;
+  sim->run.phase.neighbor += hdem_clock() - t0;
   ensure_slots(&sim->work.wall_f, &sim->work.wall_f_cap, sim->nb.walls.n);
   cut_chunks(sim);
   entry_chunks(sim->bonds.n, sim->work.chunks_bonds);
@@ -1016,7 +1018,7 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   if (sums.broken) {
     if (sim->domain) hdem_domain_note_breaks(sim);
     /* a bond that breaks in this step has already stopped acting */
-    hdem_bonds_remove_broken(&sim->bonds, sim->time, sim->balls.id);
+    hdem_bonds_remove_broken(&sim->bonds, sim->run.time, sim->balls.id);
   }
   gather(sim);
   if (sim->domain) { /* the ghosts' shares to their owners, before the clumps sum them */
@@ -1026,30 +1028,30 @@ hdem_sim_forces(HdemSim *sim, GError **error)
   gather_clumps(sim);
   wall_loads(sim);
 
-  sim->contacts = sums.contacts;
-  sim->pair_contacts = sums.pair_contacts;
-  sim->max_overlap_ratio = sums.max_ratio;
-  sim->mean_overlap_ratio = sums.contacts > 0 ? sums.sum_ratio / (double)sums.contacts : 0.0;
-  if (sums.max_ratio > sim->worst_overlap_ratio) {
-    sim->worst_overlap_ratio = sums.max_ratio;
-    sim->worst_overlap_time = sim->time;
+  sim->stats.contacts = sums.contacts;
+  sim->stats.pair_contacts = sums.pair_contacts;
+  sim->stats.max_overlap_ratio = sums.max_ratio;
+  sim->stats.mean_overlap_ratio = sums.contacts > 0 ? sums.sum_ratio / (double)sums.contacts : 0.0;
+  if (sums.max_ratio > sim->stats.worst_overlap_ratio) {
+    sim->stats.worst_overlap_ratio = sums.max_ratio;
+    sim->stats.worst_overlap_time = sim->run.time;
   }
-  sim->overlap_warnings += sums.over;
+  sim->stats.overlap_warnings += sums.over;
   sim->energy.contact_dissipation += sums.dissipation;
   sim->energy.bond_broken += sums.bond_released;
-  if (sim->want_energy) {
+  if (sim->measures.want_energy) {
     sim->energy.strain = sums.energy;
     sim->energy.bond = sums.bond_energy;
   }
-  if (sums.unmodelled && !sim->warned_unmodelled) {
-    sim->warned_unmodelled = TRUE;
+  if (sums.unmodelled && !sim->stats.warned_unmodelled) {
+    sim->stats.warned_unmodelled = TRUE;
     const HdemMaterials *M = &sim->materials;
     hdem_sim_warn(sim,
                   "materials '%s' and '%s' touched at t=%g s but no `contacts:` entry covers "
                   "that pair: they pass through each other",
                   sums.unmodelled_a >= 0 ? M->names[sums.unmodelled_a] : "?",
                   sums.unmodelled_b >= 0 ? M->names[sums.unmodelled_b] : "(wall without material)",
-                  sim->time);
+                  sim->run.time);
   }
   return TRUE;
 }
@@ -1124,8 +1126,8 @@ hdem_sim_critical_timestep(HdemSim *sim, GError **error)
   }
   g_free(pass.K);
   g_free(pass.Kr);
-  for (guint k = 0; k < sim->dt_probes->len; k++) { /* balls to come (factories) */
-    const HdemDtProbe *p = &g_array_index(sim->dt_probes, HdemDtProbe, k);
+  for (guint k = 0; k < sim->run.dt_probes->len; k++) { /* balls to come (factories) */
+    const HdemDtProbe *p = &g_array_index(sim->run.dt_probes, HdemDtProbe, k);
     double K = 0, Kr = 0, inertia = 0.4 * p->mass * p->radius * p->radius;
     probe(sim, p->radius, p->mass, p->material, &K, &Kr);
     if (K > 0) dt = MIN(dt, sqrt(p->mass / K));

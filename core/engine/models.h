@@ -93,7 +93,7 @@ void hdem_models_reprepare(HdemSim *sim);
 /* Resolves the pairs of the materials in use and hands every contact model
  * its new pairs (prepare(), in a crash frame); nothing when nothing is
  * dirty. FALSE when a model's prepare() failed: *failed is that model, and
- * what it reported through host->error() is in sim->error. */
+ * what it reported through host->error() is in sim->run.error. */
 gboolean hdem_models_prepare(HdemSim *sim, const HdemModel **failed);
 
 /* The history fields negated when the ball pair (i, j) is reversed, or

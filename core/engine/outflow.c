@@ -552,7 +552,7 @@ leave_if_out(HdemSim *sim, Piece *p)
   gint32 outlet = beyond(sim, r.position);
   if (outlet < 0) return;
 
-  r.time = sim->time;
+  r.time = sim->run.time;
   r.mass = mass;
   r.balls = n;
   r.length = piece_length(B, ball, n);
@@ -584,7 +584,7 @@ leave_if_out(HdemSim *sim, Piece *p)
   for (guint a = 0; a < n; a++)
     for (guint b = 0; b < nc && B->clump[ball[a]] >= 0; b++)
       if (clump[b] == B->clump[ball[a]]) member_sum[b] += B->mass[ball[a]];
-  const double *g = sim->gravity;
+  const double *g = sim->solver.gravity;
   double energy = 0.0;
   for (guint a = 0; a < n; a++) {
     gint64 i = ball[a], c = B->clump[i];

@@ -25,15 +25,15 @@ hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, gu
   q->fn = fn;
   q->data = data;
   q->plugin = hdem_crash_frame.plugin; /* a machine publishes from its create() */
-  g_ptr_array_add(sim->quantities, q);
+  g_ptr_array_add(sim->measures.quantities, q);
   return HDEM_OK;
 }
 
 const HdemQuantity *
 hdem_quantity_find(const HdemSim *sim, const char *name)
 {
-  for (guint i = 0; i < sim->quantities->len; i++) {
-    const HdemQuantity *q = g_ptr_array_index(sim->quantities, i);
+  for (guint i = 0; i < sim->measures.quantities->len; i++) {
+    const HdemQuantity *q = g_ptr_array_index(sim->measures.quantities, i);
     if (strcmp(q->name, name) == 0) return q;
   }
   return NULL;
@@ -71,10 +71,10 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
   (void)select;
   switch ((ScalarTag)GPOINTER_TO_INT(data)) {
     case Q_TIME:
-      *out = sim->time;
+      *out = sim->run.time;
       break;
     case Q_TIMESTEP:
-      *out = sim->dt;
+      *out = sim->run.dt;
       break;
     case Q_KINETIC:
       *out = hdem_sim_kinetic_energy(sim);
@@ -116,19 +116,19 @@ scalar_fn(void *data, HdemSim *sim, gint64 select, double *out)
       break;
     }
     case Q_CONTACTS:
-      *out = (double)sim->contacts;
+      *out = (double)sim->stats.contacts;
       break;
     case Q_PAIR_CONTACTS:
-      *out = (double)sim->pair_contacts;
+      *out = (double)sim->stats.pair_contacts;
       break;
     case Q_COORDINATION:
       *out = sim->host->coordination(sim);
       break;
     case Q_MAX_OVERLAP:
-      *out = sim->max_overlap_ratio;
+      *out = sim->stats.max_overlap_ratio;
       break;
     case Q_MEAN_OVERLAP:
-      *out = sim->mean_overlap_ratio;
+      *out = sim->stats.mean_overlap_ratio;
       break;
     case Q_BALLS:
       *out = (double)hdem_sim_ball_total(sim);

@@ -1,7 +1,7 @@
 /* rebuild.c — the neighbour lists rebuilt with their history (rebuild.h). */
 #include "engine/rebuild.h"
 
-/* The contact history of an imported state (sim->pending_history) into the
+/* The contact history of an imported state (sim->build.pending_history) into the
  * entries of the lists just built: pairs found by their balls' ids (the
  * fields that flip negated when the new list orders the pair the other way),
  * ball-wall entries by ball id and primitive. Entries whose pair the lists do
@@ -9,7 +9,7 @@
 static void
 install_pending_history(HdemSim *sim, HdemIdIndexFn index_of)
 {
-  HdemPendingHistory *p = sim->pending_history;
+  HdemPendingHistory *p = sim->build.pending_history;
   HdemPairList *P = &sim->nb.pairs, *W = &sim->nb.walls;
   gint64 found = 0;
   const gint64 *ids = (const gint64 *)p->pair_ids->data;
@@ -42,7 +42,7 @@ install_pending_history(HdemSim *sim, HdemIdIndexFn index_of)
                   "the others are no longer neighbours",
                   found, (p->pair_ids->len + p->wall_ids->len) / 2);
   hdem_pending_history_free(p);
-  sim->pending_history = NULL;
+  sim->build.pending_history = NULL;
 }
 
 void
@@ -56,5 +56,5 @@ hdem_sim_rebuild_lists(HdemSim *sim, HdemIdIndexFn index_of)
   }
   hdem_neighbor_build(nb, &sim->balls, &sim->walls, map, hdem_models_pair_flip, sim);
   g_free(map);
-  if (sim->pending_history) install_pending_history(sim, index_of);
+  if (sim->build.pending_history) install_pending_history(sim, index_of);
 }

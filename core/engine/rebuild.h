@@ -21,7 +21,7 @@ typedef gint64 (*HdemIdIndexFn)(const HdemSim *sim, gint64 id);
 /* Rebuilds both neighbour lists over the balls in the store now, carrying
  * the history of touching entries from the last rebuild by the balls' ids
  * (found with `index_of`), then installs the contact history of an
- * imported state (sim->pending_history) if one waits. */
+ * imported state (sim->build.pending_history) if one waits. */
 void hdem_sim_rebuild_lists(HdemSim *sim, HdemIdIndexFn index_of);
 
 G_END_DECLS

@@ -58,13 +58,13 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   sim->config_path = g_strdup(config_path);
   sim->registry = registry;
   sim->host = host;
-  sim->dt_mode = HDEM_DT_AUTO;
-  sim->dt_safety = 0.2;
-  sim->duration = INFINITY;
-  sim->max_steps = G_MAXINT64;
-  sim->max_overlap_warn = 0.1;
-  sim->threads = hdem_default_threads();
-  sim->sort_every = 20;
+  sim->solver.dt_mode = HDEM_DT_AUTO;
+  sim->solver.dt_safety = 0.2;
+  sim->run.duration = INFINITY;
+  sim->run.max_steps = G_MAXINT64;
+  sim->solver.max_overlap_warn = 0.1;
+  sim->run.threads = hdem_default_threads();
+  sim->solver.sort_every = 20;
   sim->ghosts_from = G_MAXINT64;
   hdem_materials_init(&sim->materials);
   hdem_balls_init(&sim->balls);
@@ -72,19 +72,19 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
   hdem_bonds_init(&sim->bonds, 0);
   hdem_clumps_init(&sim->clumps);
   sim->models = g_ptr_array_new_with_free_func(hdem_model_free);
-  sim->quantities = g_ptr_array_new_with_free_func(quantity_free);
-  sim->histories = g_ptr_array_new_with_free_func(history_free);
-  sim->results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
-  g_array_set_clear_func(sim->results, result_clear);
-  sim->warnings = g_ptr_array_new_with_free_func(g_free);
+  sim->measures.quantities = g_ptr_array_new_with_free_func(quantity_free);
+  sim->measures.histories = g_ptr_array_new_with_free_func(history_free);
+  sim->measures.results = g_array_new(FALSE, TRUE, sizeof(HdemResult));
+  g_array_set_clear_func(sim->measures.results, result_clear);
+  sim->measures.warnings = g_ptr_array_new_with_free_func(g_free);
   sim->owned = g_ptr_array_new_with_free_func(g_free);
   sim->owned_nodes = g_ptr_array_new_with_free_func((GDestroyNotify)hdem_node_free);
   sim->work.chunks_pairs = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->work.chunks_builds = sim->work.chunks_wall_builds = -1;
-  sim->growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
-  sim->fills = g_array_new(FALSE, TRUE, sizeof(HdemFill));
-  g_array_set_clear_func(sim->fills, fill_clear);
-  sim->dt_probes = g_array_new(FALSE, FALSE, sizeof(HdemDtProbe));
+  sim->build.growths = g_array_new(FALSE, FALSE, sizeof(HdemGrowth));
+  sim->build.fills = g_array_new(FALSE, TRUE, sizeof(HdemFill));
+  g_array_set_clear_func(sim->build.fills, fill_clear);
+  sim->run.dt_probes = g_array_new(FALSE, FALSE, sizeof(HdemDtProbe));
   sim->work.chunks_walls = g_array_new(FALSE, FALSE, sizeof(gint64));
   sim->work.chunks_bonds = g_array_new(FALSE, FALSE, sizeof(gint64));
   hdem_outflow_init(sim);
@@ -116,23 +116,23 @@ hdem_sim_free(HdemSim *sim)
     hdem_params_clear(sim->machine_cls->params, sim->machine_params);
   g_free(sim->machine_params);
   if (sim->work.batch)
-    for (gsize k = 0; k < (gsize)sim->models->len * (gsize)sim->threads; k++)
+    for (gsize k = 0; k < (gsize)sim->models->len * (gsize)sim->run.threads; k++)
       hdem_batch_free(sim->work.batch[k]);
   g_free(sim->work.batch);
   g_ptr_array_free(sim->models, TRUE);
-  g_ptr_array_free(sim->quantities, TRUE);
-  g_ptr_array_free(sim->histories, TRUE);
-  g_array_free(sim->results, TRUE);
-  g_ptr_array_free(sim->warnings, TRUE);
+  g_ptr_array_free(sim->measures.quantities, TRUE);
+  g_ptr_array_free(sim->measures.histories, TRUE);
+  g_array_free(sim->measures.results, TRUE);
+  g_ptr_array_free(sim->measures.warnings, TRUE);
   g_ptr_array_free(sim->owned, TRUE);
   g_ptr_array_free(sim->owned_nodes, TRUE);
   g_array_free(sim->work.chunks_pairs, TRUE);
-  for (guint k = 0; k < sim->growths->len; k++)
-    g_free(g_array_index(sim->growths, HdemGrowth, k).radius);
-  g_array_free(sim->growths, TRUE);
-  g_array_free(sim->fills, TRUE);
-  g_array_free(sim->dt_probes, TRUE);
-  if (sim->factories) g_ptr_array_free(sim->factories, TRUE);
+  for (guint k = 0; k < sim->build.growths->len; k++)
+    g_free(g_array_index(sim->build.growths, HdemGrowth, k).radius);
+  g_array_free(sim->build.growths, TRUE);
+  g_array_free(sim->build.fills, TRUE);
+  g_array_free(sim->run.dt_probes, TRUE);
+  if (sim->build.factories) g_ptr_array_free(sim->build.factories, TRUE);
   g_array_free(sim->work.chunks_walls, TRUE);
   g_array_free(sim->work.chunks_bonds, TRUE);
   hdem_outflow_clear(sim);
@@ -150,9 +150,9 @@ hdem_sim_free(HdemSim *sim)
   g_aligned_free(sim->work.hot_pos);
   g_aligned_free(sim->work.hot);
   g_free(sim->work.wall_f);
-  hdem_pending_history_free(sim->pending_history);
-  g_free(sim->stop_reason);
-  g_clear_error(&sim->error);
+  hdem_pending_history_free(sim->build.pending_history);
+  g_free(sim->run.stop_reason);
+  g_clear_error(&sim->run.error);
   g_free(sim->name);
   g_free(sim->output.dir);
   g_free(sim->config_path);
@@ -167,19 +167,19 @@ hdem_sim_warn(HdemSim *sim, const char *fmt, ...)
   va_start(ap, fmt);
   char *msg = g_strdup_vprintf(fmt, ap);
   va_end(ap);
-  for (guint i = 0; i < sim->warnings->len; i++)
-    if (strcmp(g_ptr_array_index(sim->warnings, i), msg) == 0) {
+  for (guint i = 0; i < sim->measures.warnings->len; i++)
+    if (strcmp(g_ptr_array_index(sim->measures.warnings, i), msg) == 0) {
       g_free(msg);
       return;
     }
-  g_ptr_array_add(sim->warnings, msg);
+  g_ptr_array_add(sim->measures.warnings, msg);
 }
 
 GError *
 hdem_sim_take_error(HdemSim *sim, const char *what)
 {
-  GError *e = sim->error;
-  sim->error = NULL;
+  GError *e = sim->run.error;
+  sim->run.error = NULL;
   if (!e) e = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "%s failed", what);
   return e;
 }
@@ -230,18 +230,18 @@ hdem_sim_set_material(HdemSim *sim, int32_t material, const char *key, double va
 gboolean
 hdem_sim_update_timestep(HdemSim *sim, GError **error)
 {
-  sim->dt_stale = FALSE;
-  if (sim->dt_mode != HDEM_DT_AUTO) return TRUE;
+  sim->run.dt_stale = FALSE;
+  if (sim->solver.dt_mode != HDEM_DT_AUTO) return TRUE;
   double crit = hdem_sim_critical_timestep(sim, error);
   if (crit < 0) return FALSE;
   if (!isfinite(crit)) {
-    if (sim->dt > 0) return TRUE; /* nothing stiff yet: keep the step we have */
+    if (sim->run.dt > 0) return TRUE; /* nothing stiff yet: keep the step we have */
     g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                 "solver.timestep: auto found no contact stiffness (no balls, or no contact model "
                 "for their materials): give solver.timestep as a time, e.g. \"1e-5 s\"");
     return FALSE;
   }
-  sim->dt = sim->dt_safety * crit;
+  sim->run.dt = sim->solver.dt_safety * crit;
   return TRUE;
 }
 
@@ -301,7 +301,7 @@ kick_block(void *data, long lo, long hi)
 {
   KickCtx *c = data;
   HdemBalls *B = &c->sim->balls;
-  double alpha = c->sim->damping, h = c->h, work = 0.0, poison = 0.0;
+  double alpha = c->sim->solver.damping, h = c->h, work = 0.0, poison = 0.0;
   if (alpha == 0.0) { /* undamped: the plain kick */
     for (gint64 i = lo; i < hi; i++) {
       uint32_t fl = B->flags[i];
@@ -349,9 +349,10 @@ kick(HdemSim *sim, double h)
   KickCtx ctx = {sim, h};
   gint64 nr;
   const gint64 *ranges = hdem_sim_ball_ranges(sim, &nr);
-  double work = ranges ? hdem_range_sum(ranges, nr, sim->threads, kick_block, &ctx)
-                       : hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kick_block, &ctx);
-  double alpha = sim->damping, poison = 0.0;
+  double work = ranges
+                    ? hdem_range_sum(ranges, nr, sim->run.threads, kick_block, &ctx)
+                    : hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, kick_block, &ctx);
+  double alpha = sim->solver.damping, poison = 0.0;
   HdemClumps *C = &sim->clumps;
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
@@ -392,10 +393,10 @@ drift(HdemSim *sim, double dt)
   HdemBalls *B = &sim->balls;
   gint64 nr;
   const gint64 *r = hdem_sim_ball_ranges(sim, &nr);
-  if (!r || sim->threads == 1) {
+  if (!r || sim->run.threads == 1) {
     drift_balls(B, dt, 0, B->n);
   } else {
-#pragma omp parallel for schedule(static) num_threads(sim->threads)
+#pragma omp parallel for schedule(static) num_threads(sim->run.threads)
     for (gint64 c = 0; c < nr; c++) drift_balls(B, dt, r[c], r[c + 1]);
   }
   HdemClumps *C = &sim->clumps;
@@ -406,7 +407,7 @@ drift(HdemSim *sim, double dt)
     hdem_clumps_update_spin(C, c);
     clump_members_follow(sim, c, TRUE);
   }
-  hdem_walls_move(&sim->walls, sim->time + dt, dt);
+  hdem_walls_move(&sim->walls, sim->run.time + dt, dt);
 }
 
 static gboolean
@@ -430,13 +431,13 @@ report_non_finite(HdemSim *sim, GError **error)
                   "non-finite %s of ball id %" G_GINT64_FORMAT " (index %" G_GINT64_FORMAT
                   ", material %s, radius %g m) at step %" G_GINT64_FORMAT " (t = %g s); the usual "
                   "cause is a time step too large for the contact stiffness (dt = %g s)",
-                  what, B->id[i], i, sim->materials.names[B->material[i]], B->radius[i], sim->step,
-                  sim->time, sim->dt);
+                  what, B->id[i], i, sim->materials.names[B->material[i]], B->radius[i],
+                  sim->run.step, sim->run.time, sim->run.dt);
       return FALSE;
     }
   }
   g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-              "non-finite state at step %" G_GINT64_FORMAT, sim->step);
+              "non-finite state at step %" G_GINT64_FORMAT, sim->run.step);
   return FALSE;
 }
 
@@ -450,7 +451,7 @@ hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **erro
   if (rc == HDEM_OK) return TRUE;
   GError *e = hdem_sim_take_error(sim, name);
   hdem_propagate_prefixed(error, e, "machine %s, %s at step %" G_GINT64_FORMAT ": ",
-                          sim->machine_cls->name, name, sim->step);
+                          sim->machine_cls->name, name, sim->run.step);
   return FALSE;
 }
 
@@ -458,8 +459,8 @@ hook(HdemSim *sim, int (*fn)(void *, HdemSim *), const char *name, GError **erro
 static const HdemGrowth *
 friction_growth(const HdemSim *sim, int32_t material, const HdemGrowth *skip)
 {
-  for (guint k = 0; k < sim->growths->len; k++) {
-    const HdemGrowth *g = &g_array_index(sim->growths, HdemGrowth, k);
+  for (guint k = 0; k < sim->build.growths->len; k++) {
+    const HdemGrowth *g = &g_array_index(sim->build.growths, HdemGrowth, k);
     if (g != skip && g->material == material && !isnan(g->friction)) return g;
   }
   return NULL;
@@ -477,7 +478,7 @@ hdem_sim_add_growth(HdemSim *sim, HdemGrowth *gr)
       hdem_materials_get(&sim->materials, gr->material, "friction", &gr->own_friction);
     hdem_sim_set_material(sim, gr->material, "friction", gr->friction);
   }
-  g_array_append_val(sim->growths, *gr);
+  g_array_append_val(sim->build.growths, *gr);
 }
 
 /* Porosity fills grow linearly from r / factor to r over their duration; a
@@ -486,8 +487,8 @@ hdem_sim_add_growth(HdemSim *sim, HdemGrowth *gr)
 static void
 grow(HdemSim *sim, double t)
 {
-  for (guint k = 0; k < sim->growths->len;) {
-    HdemGrowth *g = &g_array_index(sim->growths, HdemGrowth, k);
+  for (guint k = 0; k < sim->build.growths->len;) {
+    HdemGrowth *g = &g_array_index(sim->build.growths, HdemGrowth, k);
     double s = CLAMP((t - g->t0) / g->duration, 0.0, 1.0);
     double scale = 1.0 / g->factor + (1.0 - 1.0 / g->factor) * s;
     for (gint64 b = 0; b < g->count; b++) {
@@ -504,7 +505,7 @@ grow(HdemSim *sim, double t)
                             other ? other->friction : g->own_friction);
     }
     g_free(g->radius);
-    g_array_remove_index(sim->growths, k);
+    g_array_remove_index(sim->build.growths, k);
   }
 }
 
@@ -514,32 +515,32 @@ hdem_sim_step(HdemSim *sim, GError **error)
   const HdemMachineClass *mc = sim->machine_cls;
   double t0 = hdem_clock(), t1;
   if (!hook(sim, mc->pre_step, "pre_step", error)) return FALSE;
-  if (sim->growths->len) grow(sim, sim->time + sim->dt);
-  if (sim->domain && sim->dt_mode == HDEM_DT_AUTO) { /* bonds a rank installed stiffen it */
-    double stale = sim->dt_stale;
+  if (sim->build.growths->len) grow(sim, sim->run.time + sim->run.dt);
+  if (sim->domain && sim->solver.dt_mode == HDEM_DT_AUTO) { /* bonds a rank installed stiffen it */
+    double stale = sim->run.dt_stale;
     hdem_mpi_reduce(&stale, 1, HDEM_MPI_MAX);
-    sim->dt_stale = stale > 0;
+    sim->run.dt_stale = stale > 0;
   }
-  if (sim->dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
-  double dt = sim->dt;
+  if (sim->run.dt_stale && !hdem_sim_update_timestep(sim, error)) return FALSE;
+  double dt = sim->run.dt;
   t1 = hdem_clock();
-  sim->phase.machine += t1 - t0;
+  sim->run.phase.machine += t1 - t0;
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
   drift(sim, dt);
-  sim->time += dt;
-  sim->step++;
+  sim->run.time += dt;
+  sim->run.step++;
   t0 = hdem_clock();
-  sim->phase.integrate += t0 - t1;
+  sim->run.phase.integrate += t0 - t1;
   if (!hook(sim, mc->pre_force, "pre_force", error)) return FALSE;
   t1 = hdem_clock();
-  sim->phase.machine += t1 - t0;
-  double neighbor_before = sim->phase.neighbor;
+  sim->run.phase.machine += t1 - t0;
+  double neighbor_before = sim->run.phase.neighbor;
   if (!hdem_sim_forces(sim, error)) return FALSE;
   t0 = hdem_clock();
-  sim->phase.forces += t0 - t1 - (sim->phase.neighbor - neighbor_before);
+  sim->run.phase.forces += t0 - t1 - (sim->run.phase.neighbor - neighbor_before);
   if (!hook(sim, mc->post_force, "post_force", error)) return FALSE;
   t1 = hdem_clock();
-  sim->phase.machine += t1 - t0;
+  sim->run.phase.machine += t1 - t0;
   if (!kick(sim, 0.5 * dt)) return report_non_finite(sim, error);
   for (guint b = 0; b < sim->walls.bodies->len; b++) {
     HdemWall *body = hdem_walls_body(&sim->walls, (gint32)b);
@@ -548,10 +549,10 @@ hdem_sim_step(HdemSim *sim, GError **error)
     sim->energy.boundary += dw;
   }
   t0 = hdem_clock();
-  sim->phase.integrate += t0 - t1;
+  sim->run.phase.integrate += t0 - t1;
   if (!hook(sim, mc->end_of_step, "end_of_step", error)) return FALSE;
   t1 = hdem_clock();
-  sim->phase.machine += t1 - t0;
+  sim->run.phase.machine += t1 - t0;
   /* pieces beyond an outlet leave; then every removal of this step is swept */
   if (!hdem_outflow_step(sim, error)) return FALSE;
   if (sim->balls.n_doomed > 0) {
@@ -565,9 +566,9 @@ hdem_sim_step(HdemSim *sim, GError **error)
     hdem_bonds_remap(&sim->bonds, map, NULL, NULL); /* removal keeps the order */
     g_free(map); /* the neighbour lists find their balls by id at the next rebuild */
   }
-  sim->phase.outflow += hdem_clock() - t1;
+  sim->run.phase.outflow += hdem_clock() - t1;
   /* particle factories add their balls last, into the space the removals left */
-  if (sim->factories_step && !sim->factories_step(sim, error)) return FALSE;
+  if (sim->build.factories_step && !sim->build.factories_step(sim, error)) return FALSE;
   return TRUE;
 }
 
@@ -690,8 +691,8 @@ double
 hdem_sim_kinetic_energy(const HdemSim *sim)
 {
   const HdemClumps *C = &sim->clumps;
-  double e =
-      hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, kinetic_block, (void *)&sim->balls);
+  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, kinetic_block,
+                            (void *)&sim->balls);
   for (gint64 c = 0; c < C->n; c++) {
     if (C->released[c]) continue;
     const double *v = C->v[c], *w = C->w[c], *L = C->L[c];
@@ -724,9 +725,9 @@ double
 hdem_sim_potential_energy(const HdemSim *sim)
 {
   const HdemClumps *C = &sim->clumps;
-  const double *g = sim->gravity;
+  const double *g = sim->solver.gravity;
   PotentialCtx ctx = {&sim->balls, g};
-  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->threads, potential_block, &ctx);
+  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, potential_block, &ctx);
   for (gint64 c = 0; c < C->n; c++)
     if (!C->released[c])
       e -= C->mass[c] * (g[0] * C->x[c][0] + g[1] * C->x[c][1] + g[2] * C->x[c][2]);

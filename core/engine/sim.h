@@ -342,7 +342,7 @@ gboolean hdem_sim_step(HdemSim *sim, GError **error);
  * K, Kr the summed contact stiffnesses (or a probe contact for a ball that
  * touches nothing). HUGE_VAL when no ball has a stiffness. */
 double hdem_sim_critical_timestep(HdemSim *sim, GError **error);
-/* Sets sim->dt from the critical step when `timestep: auto`. */
+/* Sets sim->run.dt from the critical step when `timestep: auto`. */
 gboolean hdem_sim_update_timestep(HdemSim *sim, GError **error);
 /* Changes a material's value of `key` during a run: every model prepares its
  * pairs again before the next force evaluation. FALSE for an unknown material or key. */

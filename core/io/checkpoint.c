@@ -469,7 +469,7 @@ walls(Ck *c, HdemWalls *W)
 static void
 growths(Ck *c, HdemSim *sim)
 {
-  GArray *g = sim->growths;
+  GArray *g = sim->build.growths;
   guint n = g->len;
   FIX(c, "growths/count", K_U32, n);
   if (c->load) {
@@ -517,11 +517,11 @@ outflow(Ck *c, HdemSim *sim)
 static void
 factories(Ck *c, HdemSim *sim)
 {
-  if (!sim->factories) return;
-  guint n = sim->factories->len;
+  if (!sim->build.factories) return;
+  guint n = sim->build.factories->len;
   if (!same_count(c, "factories/count", n, "the experiment has", "")) return;
   for (guint k = 0; k < n && !c->error; k++) {
-    HdemFactoryState *f = g_ptr_array_index(sim->factories, k);
+    HdemFactoryState *f = g_ptr_array_index(sim->build.factories, k);
     char name[64];
     g_snprintf(name, sizeof name, "factories/%u/state", k);
     fix(c, name, K_U8, f, sizeof *f);
@@ -532,11 +532,12 @@ factories(Ck *c, HdemSim *sim)
 static void
 histories(Ck *c, HdemSim *sim)
 {
-  guint n = sim->histories->len;
+  guint n = sim->measures.histories->len;
   if (!same_count(c, "histories/count", n, "the experiment records", "")) return;
   GPtrArray *names = g_ptr_array_new_with_free_func(g_free);
   for (guint k = 0; k < n; k++)
-    g_ptr_array_add(names, g_strdup(((HdemHistory *)g_ptr_array_index(sim->histories, k))->name));
+    g_ptr_array_add(names,
+                    g_strdup(((HdemHistory *)g_ptr_array_index(sim->measures.histories, k))->name));
   GPtrArray *stored = g_ptr_array_new_with_free_func(g_free);
   for (guint k = 0; !c->load && k < n; k++)
     g_ptr_array_add(stored, g_strdup(g_ptr_array_index(names, k)));
@@ -549,7 +550,7 @@ histories(Ck *c, HdemSim *sim)
   g_ptr_array_free(stored, TRUE);
   g_ptr_array_free(names, TRUE);
   for (guint k = 0; k < n && !c->error; k++) {
-    HdemHistory *h = g_ptr_array_index(sim->histories, k);
+    HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     char name[64];
     g_snprintf(name, sizeof name, "histories/%u/t", k);
     garray(c, name, K_F64, h->t);
@@ -567,10 +568,10 @@ histories(Ck *c, HdemSim *sim)
 static void
 state(Ck *c, HdemSim *sim, HdemRunState *rs)
 {
-  FIX(c, "sim/time", K_F64, sim->time);
-  FIX(c, "sim/step", K_I64, sim->step);
-  FIX(c, "sim/dt", K_F64, sim->dt);
-  FIX(c, "sim/dt_stale", K_I32, sim->dt_stale);
+  FIX(c, "sim/time", K_F64, sim->run.time);
+  FIX(c, "sim/step", K_I64, sim->run.step);
+  FIX(c, "sim/dt", K_F64, sim->run.dt);
+  FIX(c, "sim/dt_stale", K_I32, sim->run.dt_stale);
   FIX(c, "sim/rng", K_U8, sim->rng);
   HdemEnergyLedger *en = &sim->energy; /* its outflow term is saved with the outlets */
   double e[] = {en->damping,
@@ -579,33 +580,35 @@ state(Ck *c, HdemSim *sim, HdemRunState *rs)
                 en->boundary,
                 en->strain,
                 en->bond,
-                sim->max_overlap_ratio,
-                sim->worst_overlap_ratio,
-                sim->worst_overlap_time,
-                sim->mean_overlap_ratio};
+                sim->stats.max_overlap_ratio,
+                sim->stats.worst_overlap_ratio,
+                sim->stats.worst_overlap_time,
+                sim->stats.mean_overlap_ratio};
   FIX(c, "sim/energies", K_F64, e);
   if (c->load) {
     en->damping = e[0], en->contact_dissipation = e[1], en->bond_broken = e[2];
     en->boundary = e[3], en->strain = e[4], en->bond = e[5];
-    sim->max_overlap_ratio = e[6], sim->worst_overlap_ratio = e[7], sim->worst_overlap_time = e[8];
-    sim->mean_overlap_ratio = e[9];
+    sim->stats.max_overlap_ratio = e[6], sim->stats.worst_overlap_ratio = e[7],
+    sim->stats.worst_overlap_time = e[8];
+    sim->stats.mean_overlap_ratio = e[9];
   }
-  gint64 counts[] = {sim->contacts, sim->pair_contacts, sim->overlap_warnings, sim->next_cluster,
-                     sim->warned_unmodelled};
+  gint64 counts[] = {sim->stats.contacts, sim->stats.pair_contacts, sim->stats.overlap_warnings,
+                     sim->build.next_cluster, sim->stats.warned_unmodelled};
   FIX(c, "sim/counts", K_I64, counts);
   if (c->load) {
-    sim->contacts = counts[0], sim->pair_contacts = counts[1], sim->overlap_warnings = counts[2];
-    sim->next_cluster = counts[3], sim->warned_unmodelled = (gboolean)counts[4];
+    sim->stats.contacts = counts[0], sim->stats.pair_contacts = counts[1],
+    sim->stats.overlap_warnings = counts[2];
+    sim->build.next_cluster = counts[3], sim->stats.warned_unmodelled = (gboolean)counts[4];
   }
-  strings(c, "sim/warnings", sim->warnings);
+  strings(c, "sim/warnings", sim->measures.warnings);
   /* a stop a machine requested in the step of the checkpoint */
-  FIX(c, "sim/stop_requested", K_I32, sim->stop_requested);
+  FIX(c, "sim/stop_requested", K_I32, sim->run.stop_requested);
   GPtrArray *reason = g_ptr_array_new_with_free_func(g_free);
-  if (!c->load && sim->stop_reason) g_ptr_array_add(reason, g_strdup(sim->stop_reason));
+  if (!c->load && sim->run.stop_reason) g_ptr_array_add(reason, g_strdup(sim->run.stop_reason));
   strings(c, "sim/stop_reason", reason);
   if (c->load && !c->error) {
-    g_free(sim->stop_reason);
-    sim->stop_reason = reason->len ? g_strdup(g_ptr_array_index(reason, 0)) : NULL;
+    g_free(sim->run.stop_reason);
+    sim->run.stop_reason = reason->len ? g_strdup(g_ptr_array_index(reason, 0)) : NULL;
   }
   g_ptr_array_free(reason, TRUE);
   gint64 nmat = (gint64)sim->materials.n;
@@ -785,7 +788,7 @@ hdem_checkpoint_write(HdemSim *sim, const HdemRunState *rs, const char *dir, GEr
     HdemRunState copy = *rs;
     state(&c, sim, &copy);
     names(&c, sim);
-    int threads = sim->threads;
+    int threads = sim->run.threads;
     FIX(&c, "run/threads", K_I32, threads);
     const HdemMachineClass *mc = sim->machine_cls;
     MachineHook save = machine_hook(mc, FALSE);
@@ -888,10 +891,10 @@ hdem_checkpoint_restore(HdemSim *sim, HdemRunState *rs, const char *path, GError
   state(&c, sim, rs);
   int threads = 0;
   FIX(&c, "run/threads", K_I32, threads);
-  if (!c.error && threads != sim->threads)
+  if (!c.error && threads != sim->run.threads)
     g_printerr("hempdem: note: %s was written by a run on %d threads, this one has %d: the "
                "results are bit-identical to an uninterrupted run on the same thread count\n",
-               path, threads, sim->threads);
+               path, threads, sim->run.threads);
   if (!c.error && restore) {
     sim->checkpoint = &c;
     HdemCrashFrame frame = hdem_crash_enter(sim->machine_plugin, "restore");
@@ -920,19 +923,19 @@ static gboolean
 machine_name_ok(HdemSim *sim, const char *name, const char *fn)
 {
   if (!sim->checkpoint) {
-    g_clear_error(&sim->error);
-    sim->error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                             "%s: only inside the machine's save or restore hook", fn);
+    g_clear_error(&sim->run.error);
+    sim->run.error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                                 "%s: only inside the machine's save or restore hook", fn);
     return FALSE;
   }
   gboolean ok = name && *name && strlen(name) < 200;
   for (const char *s = name; ok && *s; s++)
     ok = g_ascii_isalnum(*s) || *s == '_' || *s == '-' || *s == '.';
   if (!ok) {
-    g_clear_error(&sim->error);
-    sim->error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                             "%s: invalid name '%s' (letters, digits, '_', '-', '.')", fn,
-                             name ? name : "(null)");
+    g_clear_error(&sim->run.error);
+    sim->run.error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                                 "%s: invalid name '%s' (letters, digits, '_', '-', '.')", fn,
+                                 name ? name : "(null)");
   }
   return ok;
 }
@@ -949,8 +952,8 @@ type_ok(HdemSim *sim, int type, const char *fn)
   if (type == HDEM_CHECKPOINT_DOUBLE || type == HDEM_CHECKPOINT_INT64 ||
       type == HDEM_CHECKPOINT_BYTES)
     return TRUE;
-  g_clear_error(&sim->error);
-  sim->error =
+  g_clear_error(&sim->run.error);
+  sim->run.error =
       g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "%s: unknown type %d", fn, type);
   return FALSE;
 }
@@ -963,15 +966,15 @@ hdem_checkpoint_put(HdemSim *sim, const char *name, HdemCheckpointType type, siz
     return HDEM_ERROR;
   Ck *c = sim->checkpoint;
   if (c->load) {
-    sim->error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                             "checkpoint_put: called from restore");
+    sim->run.error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                                 "checkpoint_put: called from restore");
     return HDEM_ERROR;
   }
   char *full = g_strconcat("machine/", name, NULL);
   Kind k = type_kind(type);
   if (H5Lexists(c->file, "machine", H5P_DEFAULT) > 0 && H5Lexists(c->file, full, H5P_DEFAULT) > 0) {
-    sim->error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                             "checkpoint_put: '%s' written twice", name);
+    sim->run.error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                                 "checkpoint_put: '%s' written twice", name);
     g_free(full);
     return HDEM_ERROR;
   }
@@ -1001,12 +1004,12 @@ hdem_checkpoint_get(HdemSim *sim, const char *name, HdemCheckpointType type, siz
   Ck *c = sim->checkpoint;
   gint64 n = hdem_checkpoint_count(sim, name);
   if (n < 0 || (size_t)n != count) {
-    g_clear_error(&sim->error);
+    g_clear_error(&sim->run.error);
     if (n < 0)
-      sim->error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
-                               "checkpoint_get: '%s' is not in the checkpoint", name);
+      sim->run.error = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
+                                   "checkpoint_get: '%s' is not in the checkpoint", name);
     else
-      sim->error = g_error_new(
+      sim->run.error = g_error_new(
           HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
           "checkpoint_get: '%s' holds %" G_GINT64_FORMAT " values, %zu asked for", name, n, count);
     return HDEM_ERROR;

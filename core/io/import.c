@@ -136,7 +136,7 @@ add_balls(HdemSim *sim, HdemImport *spec, const Saved *s, const gint32 *mat, gin
       gint64 *c = g_hash_table_lookup(clusters, &s->cluster[i]);
       if (!c) {
         c = g_new(gint64, 1);
-        *c = sim->next_cluster++;
+        *c = sim->build.next_cluster++;
         g_hash_table_insert(clusters, g_memdup2(&s->cluster[i], sizeof(gint64)), c);
       }
       b.cluster = *c;
@@ -166,7 +166,7 @@ add_bond(HdemSim *sim, gint16 type, gint64 a, gint64 b)
   if (a < 0 || b < 0 || a == b) return -1;
   hdem_bonds_index(&sim->bonds, hdem_sim_store_len(sim));
   if (hdem_bonds_has(&sim->bonds, a, b)) return -1;
-  sim->dt_stale = TRUE; /* bond stiffness enters the time step */
+  sim->run.dt_stale = TRUE; /* bond stiffness enters the time step */
   return hdem_bonds_add(&sim->bonds, a, b, type);
 }
 
@@ -537,7 +537,7 @@ import_checkpoint(HdemSim *sim, HdemImport *spec, const char *path, GError **err
   g_hash_table_destroy(missing);
   /* the contact history of touching pairs, installed by the first neighbour build */
   if (ok && spec->contacts) {
-    HdemPendingHistory *p = sim->pending_history;
+    HdemPendingHistory *p = sim->build.pending_history;
     if (!p) {
       p = g_new0(HdemPendingHistory, 1);
       p->n_pair = S.pairs.n_hist;
@@ -546,7 +546,7 @@ import_checkpoint(HdemSim *sim, HdemImport *spec, const char *path, GError **err
       p->pair_hist = g_array_new(FALSE, FALSE, sizeof(double));
       p->wall_ids = g_array_new(FALSE, FALSE, sizeof(gint64));
       p->wall_hist = g_array_new(FALSE, FALSE, sizeof(double));
-      sim->pending_history = p;
+      sim->build.pending_history = p;
     }
     /* list index (at the last rebuild) -> saved ball -> new ball id */
 #define NEW_ID(k)                                                                                  \

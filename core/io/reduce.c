@@ -40,8 +40,8 @@ static const HdemParam entry_table[] = {
 static const HdemHistory *
 find_history(const HdemSim *sim, const char *name)
 {
-  for (guint k = 0; k < sim->histories->len; k++) {
-    const HdemHistory *h = g_ptr_array_index(sim->histories, k);
+  for (guint k = 0; k < sim->measures.histories->len; k++) {
+    const HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     if (strcmp(h->name, name) == 0) return h;
   }
   return NULL;
@@ -69,13 +69,13 @@ entry_checks(const HdemSim *sim, const HdemNode *item, Entry *e, const HdemHisto
 {
   *h = find_history(sim, e->history);
   if (!*h) {
-    const char **names = g_new(const char *, MAX(sim->histories->len, 1));
+    const char **names = g_new(const char *, MAX(sim->measures.histories->len, 1));
     GString *known = g_string_new(NULL);
-    for (guint k = 0; k < sim->histories->len; k++) {
-      names[k] = ((const HdemHistory *)g_ptr_array_index(sim->histories, k))->name;
+    for (guint k = 0; k < sim->measures.histories->len; k++) {
+      names[k] = ((const HdemHistory *)g_ptr_array_index(sim->measures.histories, k))->name;
       g_string_append_printf(known, "%s%s", k ? ", " : "", names[k]);
     }
-    const char *close = hdem_did_you_mean(e->history, names, sim->histories->len);
+    const char *close = hdem_did_you_mean(e->history, names, sim->measures.histories->len);
     hdem_node_set_error(error, hdem_node_lookup(item, "history"),
                         "no history named '%s'%s%s%s (recorded: %s; add it under `histories:`)",
                         e->history, close ? ": did you mean '" : "", close ? close : "",
@@ -213,8 +213,8 @@ hdem_reductions_compute(HdemSim *sim, const HdemNode *list)
                            : "the history never reaches the threshold in its window");
     } else {
       gboolean taken = FALSE;
-      for (guint r = 0; r < sim->results->len; r++)
-        taken |= strcmp(g_array_index(sim->results, HdemResult, r).name, e.name) == 0;
+      for (guint r = 0; r < sim->measures.results->len; r++)
+        taken |= strcmp(g_array_index(sim->measures.results, HdemResult, r).name, e.name) == 0;
       if (taken) {
         hdem_sim_warn(sim, "results: '%s' is also a result of the machine, which is kept", e.name);
       } else {
@@ -225,7 +225,7 @@ hdem_reductions_compute(HdemSim *sim, const HdemNode *list)
           u = g_strdup("s");
         }
         HdemResult r = {g_strdup(e.name), u, value};
-        g_array_append_val(sim->results, r);
+        g_array_append_val(sim->measures.results, r);
       }
     }
     hdem_params_clear(entry_table, &e);

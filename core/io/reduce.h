@@ -15,7 +15,7 @@ G_BEGIN_DECLS
 gboolean hdem_reductions_check(const HdemSim *sim, const HdemNode *list, GError **error);
 
 /* Computes every entry of the (checked) list from the samples so far and
- * adds it to sim->results; an entry whose window holds no sample, or a
+ * adds it to sim->measures.results; an entry whose window holds no sample, or a
  * crossing that never happens, is left out with a warning. */
 void hdem_reductions_compute(HdemSim *sim, const HdemNode *list);
 

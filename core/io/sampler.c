@@ -22,15 +22,16 @@ series_new(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select,
   h->min = HUGE_VAL;
   h->max = -HUGE_VAL;
   h->last = NAN;
-  g_ptr_array_add(sim->histories, h);
+  g_ptr_array_add(sim->measures.histories, h);
   return h;
 }
 
 static gboolean
 name_taken(const HdemSim *sim, const char *name)
 {
-  for (guint i = 0; i < sim->histories->len; i++)
-    if (strcmp(((HdemHistory *)g_ptr_array_index(sim->histories, i))->name, name) == 0) return TRUE;
+  for (guint i = 0; i < sim->measures.histories->len; i++)
+    if (strcmp(((HdemHistory *)g_ptr_array_index(sim->measures.histories, i))->name, name) == 0)
+      return TRUE;
   return FALSE;
 }
 
@@ -92,12 +93,12 @@ add_entry(HdemSim *sim, const HdemNode *item, GError **error)
   const HdemQuantity *q = hdem_quantity_find(sim, e.quantity);
   const HdemNode *qnode = hdem_node_lookup(item, "quantity");
   if (!q) {
-    const char **names = g_new(const char *, sim->quantities->len);
-    for (guint k = 0; k < sim->quantities->len; k++)
-      names[k] = ((HdemQuantity *)g_ptr_array_index(sim->quantities, k))->name;
-    const char *close = hdem_did_you_mean(e.quantity, names, sim->quantities->len);
+    const char **names = g_new(const char *, sim->measures.quantities->len);
+    for (guint k = 0; k < sim->measures.quantities->len; k++)
+      names[k] = ((HdemQuantity *)g_ptr_array_index(sim->measures.quantities, k))->name;
+    const char *close = hdem_did_you_mean(e.quantity, names, sim->measures.quantities->len);
     GString *known = g_string_new(NULL);
-    for (guint k = 0; k < sim->quantities->len; k++)
+    for (guint k = 0; k < sim->measures.quantities->len; k++)
       g_string_append_printf(known, "%s%s", k ? ", " : "", names[k]);
     if (close)
       hdem_node_set_error(error, qnode, "unknown quantity '%s': did you mean '%s'?", e.quantity,
@@ -145,8 +146,8 @@ add_entry(HdemSim *sim, const HdemNode *item, GError **error)
 gboolean
 hdem_histories_setup(HdemSim *sim, const HdemNode *list, GError **error)
 {
-  for (guint k = 0; k < sim->quantities->len; k++) {
-    const HdemQuantity *q = g_ptr_array_index(sim->quantities, k);
+  for (guint k = 0; k < sim->measures.quantities->len; k++) {
+    const HdemQuantity *q = g_ptr_array_index(sim->measures.quantities, k);
     if ((q->flags & HDEM_QUANTITY_RECORD) && !add_series(sim, q->name, q, -1, -1, NULL, error))
       return FALSE;
   }
@@ -167,8 +168,8 @@ hdem_histories_sample(HdemSim *sim, GError **error)
   const HdemQuantity *cached = NULL;
   gint64 cached_select = -2;
   double value[3] = {0, 0, 0};
-  for (guint k = 0; k < sim->histories->len; k++) {
-    HdemHistory *h = g_ptr_array_index(sim->histories, k);
+  for (guint k = 0; k < sim->measures.histories->len; k++) {
+    HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     /* the three series of one vector share one evaluation */
     if (h->q != cached || h->select != cached_select) {
       HdemCrashFrame saved = hdem_crash_enter(h->q->plugin, "quantity");
@@ -183,7 +184,7 @@ hdem_histories_sample(HdemSim *sim, GError **error)
       cached_select = h->select;
     }
     double v = value[h->component];
-    g_array_append_val(h->t, sim->time);
+    g_array_append_val(h->t, sim->run.time);
     g_array_append_val(h->v, v);
     h->last = v;
     if (v < h->min) h->min = v;
@@ -196,8 +197,8 @@ gboolean
 hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error)
 {
   if (!res) return TRUE; /* a rank that does not write (domain.h) */
-  for (guint k = 0; k < sim->histories->len; k++) {
-    HdemHistory *h = g_ptr_array_index(sim->histories, k);
+  for (guint k = 0; k < sim->measures.histories->len; k++) {
+    HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     if (h->h5 < 0 && (h->h5 = hdem_results_history_add(res, h->name, h->unit, error)) < 0)
       return FALSE;
     guint n = h->t->len - h->flushed;
@@ -227,7 +228,7 @@ hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error)
                         B->material,
                         B->cluster,
                         (const int64_t *)frag};
-  gboolean written = hdem_results_snapshot(res, index, sim->time, &d, error);
+  gboolean written = hdem_results_snapshot(res, index, sim->run.time, &d, error);
   g_free(frag);
   if (!written || !walls_write(sim, res, index, error)) return FALSE;
   if (sim->bonds.installed == 0) return TRUE;
@@ -248,7 +249,7 @@ hdem_snapshot_write(HdemSim *sim, HdemResults *res, int index, GError **error)
     state[Bd->n + k] = br->mode;
   }
   HdemBondData bd = {n, bi, bj, state};
-  gboolean ok = hdem_results_bonds(res, index, sim->time, &bd, error);
+  gboolean ok = hdem_results_bonds(res, index, sim->run.time, &bd, error);
   g_free(bi), g_free(bj), g_free(state);
   return ok;
 }

@@ -53,8 +53,8 @@ static void
 summary_fills(HdemJson *j, const HdemSim *sim)
 {
   hdem_json_begin_array(j);
-  for (guint k = 0; k < sim->fills->len; k++) {
-    const HdemFill *f = &g_array_index(sim->fills, HdemFill, k);
+  for (guint k = 0; k < sim->build.fills->len; k++) {
+    const HdemFill *f = &g_array_index(sim->build.fills, HdemFill, k);
     const HdemSizeDistribution *d = &f->size;
     hdem_json_begin_object(j);
     hdem_json_key(j, "material");
@@ -137,27 +137,27 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
     hdem_json_key(j, "error");
     hdem_json_string(j, error);
   }
-  if (sim->stop_reason) {
+  if (sim->run.stop_reason) {
     hdem_json_key(j, "stop_reason");
-    hdem_json_string(j, sim->stop_reason);
+    hdem_json_string(j, sim->run.stop_reason);
   }
   hdem_json_key(j, "steps");
-  hdem_json_int(j, sim->step);
+  hdem_json_int(j, sim->run.step);
   hdem_json_key(j, "timestep_s");
-  hdem_json_number(j, sim->dt);
+  hdem_json_number(j, sim->run.dt);
   hdem_json_key(j, "simulated_time_s");
-  hdem_json_number(j, sim->time);
+  hdem_json_number(j, sim->run.time);
   hdem_json_key(j, "wall_time_s");
   hdem_json_number(j, wall_time);
   hdem_json_key(j, "loop_time_s");
-  hdem_json_number(j, sim->loop_time);
+  hdem_json_number(j, sim->run.loop_time);
   /* where the loop's time went; "output" is the rest: histories, snapshots, progress */
   hdem_json_key(j, "phase_times_s");
   hdem_json_begin_object(j);
-  const double phases[] = {sim->phase.integrate, sim->phase.neighbor, sim->phase.forces,
-                           sim->phase.machine, sim->phase.outflow};
+  const double phases[] = {sim->run.phase.integrate, sim->run.phase.neighbor, sim->run.phase.forces,
+                           sim->run.phase.machine, sim->run.phase.outflow};
   const char *names[] = {"integrate", "neighbor", "forces", "machine", "outflow"};
-  double rest = sim->loop_time;
+  double rest = sim->run.loop_time;
   for (guint k = 0; k < G_N_ELEMENTS(phases); k++) {
     hdem_json_key(j, names[k]);
     hdem_json_number(j, phases[k]);
@@ -167,7 +167,7 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_number(j, MAX(rest, 0.0));
   hdem_json_end_object(j);
   hdem_json_key(j, "threads");
-  hdem_json_int(j, sim->threads);
+  hdem_json_int(j, sim->run.threads);
   if (sim->domain) { /* written while rank 0 holds every rank's balls (domain.h) */
     hdem_json_key(j, "ranks");
     hdem_json_int(j, hdem_mpi_size());
@@ -197,14 +197,15 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
     hdem_json_key(j, "fragments");
     hdem_json_int(j, sim->host->fragment_count((HdemSim *)sim));
   }
-  if (sim->fills->len > 0) {
+  if (sim->build.fills->len > 0) {
     hdem_json_key(j, "fills");
     summary_fills(j, sim);
   }
   hdem_json_key(j, "contacts_final");
-  hdem_json_int(j, sim->contacts);
+  hdem_json_int(j, sim->stats.contacts);
   hdem_json_key(j, "coordination_final");
-  hdem_json_number(j, sim->balls.n ? 2.0 * (double)sim->pair_contacts / (double)sim->balls.n : 0.0);
+  hdem_json_number(j, sim->balls.n ? 2.0 * (double)sim->stats.pair_contacts / (double)sim->balls.n
+                                   : 0.0);
   gint64 ball_bytes, list_bytes;
   hdem_sim_memory(sim, &ball_bytes, &list_bytes);
   hdem_json_key(j, "memory");
@@ -220,11 +221,11 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_int(j, sim->nb.pairs.n + sim->nb.walls.n);
   hdem_json_end_object(j);
   hdem_json_key(j, "results");
-  hdem_summary_results(j, sim->results);
+  hdem_summary_results(j, sim->measures.results);
   hdem_json_key(j, "histories");
   hdem_json_begin_object(j);
-  for (guint k = 0; k < sim->histories->len; k++) {
-    const HdemHistory *h = g_ptr_array_index(sim->histories, k);
+  for (guint k = 0; k < sim->measures.histories->len; k++) {
+    const HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
     hdem_json_key(j, h->name);
     hdem_json_begin_object(j);
     hdem_json_key(j, "unit");
@@ -242,8 +243,8 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_end_object(j);
   hdem_json_key(j, "warnings");
   hdem_json_begin_array(j);
-  for (guint k = 0; k < sim->warnings->len; k++)
-    hdem_json_string(j, g_ptr_array_index(sim->warnings, k));
+  for (guint k = 0; k < sim->measures.warnings->len; k++)
+    hdem_json_string(j, g_ptr_array_index(sim->measures.warnings, k));
   char *escaped = hdem_escape_warning(sim);
   if (escaped) hdem_json_string(j, escaped);
   g_free(escaped);

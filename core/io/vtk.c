@@ -499,7 +499,7 @@ hdem_vtk_new(const char *dir, GError **error)
 gboolean
 hdem_vtk_write(HdemVtk *vtk, HdemSim *sim, int index, GError **error)
 {
-  Entry e = {index, sim->time, sim->bonds.installed > 0, sim->walls.bodies->len > 0};
+  Entry e = {index, sim->run.time, sim->bonds.installed > 0, sim->walls.bodies->len > 0};
   if (!write_particles(vtk, sim, index, error)) return FALSE;
   if (e.bonds && !write_bonds(vtk, sim, index, error)) return FALSE;
   if (e.walls && !write_walls(vtk, sim, index, error)) return FALSE;

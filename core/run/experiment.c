@@ -362,7 +362,7 @@ setup_solver(HdemSim *sim, const HdemNode *node, GError **error)
   const HdemNode *ts = s.timestep;
   gboolean ok = TRUE;
   if (ts && ts->kind == HDEM_NODE_SCALAR && strcmp(ts->text, "auto") == 0) {
-    sim->dt_mode = HDEM_DT_AUTO;
+    sim->solver.dt_mode = HDEM_DT_AUTO;
   } else {
     GError *e = NULL;
     double dt = 0;
@@ -373,18 +373,18 @@ setup_solver(HdemSim *sim, const HdemNode *node, GError **error)
       g_clear_error(&e);
       ok = FALSE;
     }
-    sim->dt_mode = HDEM_DT_FIXED;
-    sim->dt = dt;
+    sim->solver.dt_mode = HDEM_DT_FIXED;
+    sim->run.dt = dt;
   }
   Damping d = {0};
   ok = ok && hdem_params_read(s.damping, damping_table, &d, NULL, error);
-  sim->damping = d.local;
-  sim->dt_safety = s.safety;
-  memcpy(sim->gravity, s.gravity, sizeof sim->gravity);
-  sim->duration = isnan(s.duration) ? INFINITY : s.duration;
-  sim->max_steps = s.max_steps == INT64_MIN ? G_MAXINT64 : s.max_steps;
-  sim->max_overlap_warn = s.overlap_warning;
-  sim->sort_every = s.sort_every;
+  sim->solver.damping = d.local;
+  sim->solver.dt_safety = s.safety;
+  memcpy(sim->solver.gravity, s.gravity, sizeof sim->solver.gravity);
+  sim->run.duration = isnan(s.duration) ? INFINITY : s.duration;
+  sim->run.max_steps = s.max_steps == INT64_MIN ? G_MAXINT64 : s.max_steps;
+  sim->solver.max_overlap_warn = s.overlap_warning;
+  sim->solver.sort_every = s.sort_every;
   sim->nb.skin = s.skin; /* NAN = from the mean radius once balls exist */
   hdem_params_clear(solver_table, &s);
   return ok;
@@ -423,8 +423,8 @@ setup_machine(HdemSim *sim, const HdemNode *node, const HdemRegistry *reg, gbool
     ok = hdem_params_read(m.params, cls->machine->params ? cls->machine->params : no_params,
                           sim->machine_params, &ctx, error);
   }
-  if (ok && !sim->machine_cls->finished && !isfinite(sim->duration) &&
-      sim->max_steps == G_MAXINT64) {
+  if (ok && !sim->machine_cls->finished && !isfinite(sim->run.duration) &&
+      sim->run.max_steps == G_MAXINT64) {
     hdem_node_set_error(error, node,
                         "nothing ends this run: machine %s has no stop rule of its own, so give "
                         "solver.duration (or solver.max_steps)",
@@ -549,14 +549,14 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     double skin = sim->nb.skin;
     hdem_neighbor_init(&sim->nb, nh, nh);
     sim->nb.skin = skin;
-    sim->nb.threads = sim->threads;
+    sim->nb.threads = sim->run.threads;
     default_skin(sim);
     guint nm = sim->models->len;
-    sim->work.batch = g_new0(HdemBatchBuf *, MAX(nm, 1) * (gsize)sim->threads);
-    for (int t = 0; t < sim->threads; t++)
+    sim->work.batch = g_new0(HdemBatchBuf *, MAX(nm, 1) * (gsize)sim->run.threads);
+    for (int t = 0; t < sim->run.threads; t++)
       for (guint m = 0; m < nm; m++)
         sim->work.batch[(gsize)t * nm + m] = hdem_batch_new(g_ptr_array_index(sim->models, m));
-    if (decompose && hdem_mpi_size() > 1 && sim->factories) {
+    if (decompose && hdem_mpi_size() > 1 && sim->build.factories) {
       hdem_node_set_error(error, top.factories,
                           "factories: inserting balls during a run over MPI ranks is not "
                           "supported yet: run this experiment without mpirun (or without "
@@ -566,35 +566,35 @@ hdem_experiment_setup(HdemNode *config, const char *path, const HdemRegistry *re
     if (ok && decompose && hdem_mpi_size() > 1) ok = hdem_domain_start(sim, error);
     ok = ok && hdem_histories_setup(sim, top.histories, error) &&
          hdem_reductions_check(sim, top.results, error) && hdem_sim_update_timestep(sim, error);
-    if (ok && !(sim->dt > 0)) {
+    if (ok && !(sim->run.dt > 0)) {
       g_set_error(error, HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID,
                   "%s: solver.timestep: auto needs balls with a contact model; give a time step",
                   path);
       ok = FALSE;
     }
-    if (ok && sim->dt_mode == HDEM_DT_FIXED) {
+    if (ok && sim->solver.dt_mode == HDEM_DT_FIXED) {
       double crit = hdem_sim_critical_timestep(sim, error);
       ok = crit >= 0;
       /* velocity Verlet on a spring of period 2 pi sqrt(m/k) is unstable above
        * dt = 2 sqrt(m/k), twice the critical step: such a run can only blow up */
-      if (ok && sim->dt > 2.0 * crit) {
+      if (ok && sim->run.dt > 2.0 * crit) {
         hdem_node_set_error(error, hdem_config_get(config, "solver.timestep"),
                             "%g s is more than twice the critical time step %g s that the "
                             "contact stiffness and the lightest ball allow (above 2x velocity "
                             "Verlet is unstable: the run would blow up); use timestep: auto "
                             "(%.3g s here) or at most %.3g s",
-                            sim->dt, crit, sim->dt_safety * crit, crit);
+                            sim->run.dt, crit, sim->solver.dt_safety * crit, crit);
         ok = FALSE;
-      } else if (ok && sim->dt > crit)
+      } else if (ok && sim->run.dt > crit)
         hdem_sim_warn(sim,
                       "solver.timestep %g s is larger than the critical time step %g s the "
                       "contact stiffness allows: expect the run to blow up (use timestep: auto "
                       "or a smaller step)",
-                      sim->dt, crit);
+                      sim->run.dt, crit);
     }
-    sim->at_rest = TRUE;
+    sim->run.at_rest = TRUE;
     ok = ok && hdem_sim_forces(sim, error);
-    sim->at_rest = FALSE;
+    sim->run.at_rest = FALSE;
   }
   hdem_params_clear(top_table, &top);
   if (!ok) {

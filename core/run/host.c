@@ -35,8 +35,8 @@ hdem_host_set_log_level(int level)
 static void
 set_sim_error(HdemSim *sim, GError *e)
 {
-  g_clear_error(&sim->error);
-  sim->error = e;
+  g_clear_error(&sim->run.error);
+  sim->run.error = e;
 }
 
 static int
@@ -193,7 +193,7 @@ error_at(HdemSim *sim, const HdemNode *node)
 {
   if (!node) return HDEM_ERROR;
   GError *e = NULL;
-  hdem_node_set_error(&e, node, "%s", sim->error ? sim->error->message : "failed");
+  hdem_node_set_error(&e, node, "%s", sim->run.error ? sim->run.error->message : "failed");
   set_sim_error(sim, e);
   return HDEM_ERROR;
 }
@@ -203,32 +203,32 @@ error_at(HdemSim *sim, const HdemNode *node)
 static double
 host_time(HdemSim *sim)
 {
-  return sim->time;
+  return sim->run.time;
 }
 
 static double
 host_timestep(HdemSim *sim)
 {
-  return sim->dt;
+  return sim->run.dt;
 }
 
 static int64_t
 host_step(HdemSim *sim)
 {
-  return sim->step;
+  return sim->run.step;
 }
 
 static double
 host_duration(HdemSim *sim)
 {
-  return sim->duration;
+  return sim->run.duration;
 }
 
 static void
 request_stop(HdemSim *sim, const char *reason)
 {
-  sim->stop_requested = TRUE;
-  if (!sim->stop_reason) sim->stop_reason = g_strdup(reason ? reason : "machine");
+  sim->run.stop_requested = TRUE;
+  if (!sim->run.stop_reason) sim->run.stop_reason = g_strdup(reason ? reason : "machine");
 }
 
 /* ---------------- materials ---------------- */
@@ -393,7 +393,7 @@ wall_set_velocity(HdemSim *sim, int32_t w, const double v[3], const double omega
 {
   if (w < 0 || (guint)w >= sim->walls.bodies->len) return;
   HdemWall *b = hdem_walls_body(&sim->walls, w);
-  if (b->motion) hdem_walls_set_motion(&sim->walls, w, NULL, sim->time); /* cancels it */
+  if (b->motion) hdem_walls_set_motion(&sim->walls, w, NULL, sim->run.time); /* cancels it */
   if (v) memcpy(b->v, v, sizeof b->v);
   if (omega) memcpy(b->w, omega, sizeof b->w);
 }
@@ -411,7 +411,7 @@ wall_set_motion(HdemSim *sim, int32_t w, const HdemWallMotion *motion)
       return HDEM_ERROR;
     }
   }
-  hdem_walls_set_motion(&sim->walls, w, m, sim->time);
+  hdem_walls_set_motion(&sim->walls, w, m, sim->run.time);
   return HDEM_OK;
 }
 
@@ -479,8 +479,8 @@ quantity_add_value(HdemSim *sim, const char *name, const char *unit, int dims, u
 static void
 result(HdemSim *sim, const char *name, const char *unit, double value)
 {
-  for (guint i = 0; i < sim->results->len; i++) {
-    HdemResult *r = &g_array_index(sim->results, HdemResult, i);
+  for (guint i = 0; i < sim->measures.results->len; i++) {
+    HdemResult *r = &g_array_index(sim->measures.results, HdemResult, i);
     if (strcmp(r->name, name) == 0) {
       g_free(r->unit);
       r->unit = g_strdup(unit ? unit : "1");
@@ -489,7 +489,7 @@ result(HdemSim *sim, const char *name, const char *unit, double value)
     }
   }
   HdemResult r = {g_strdup(name), g_strdup(unit ? unit : "1"), value};
-  g_array_append_val(sim->results, r);
+  g_array_append_val(sim->measures.results, r);
 }
 
 static double
@@ -519,7 +519,7 @@ energy(HdemSim *sim, HdemEnergy which)
 static int64_t
 contact_count(HdemSim *sim)
 {
-  return sim->contacts;
+  return sim->stats.contacts;
 }
 
 static double
@@ -574,7 +574,7 @@ bond_add(HdemSim *sim, int32_t type, int64_t i, int64_t j)
         sim, "bond_add: balls %" G_GINT64_FORMAT " and %" G_GINT64_FORMAT " are bonded already",
         (gint64)i, (gint64)j);
   hdem_bonds_add(&sim->bonds, i, j, (gint16)type);
-  sim->dt_stale = TRUE; /* bond stiffness enters the time step */
+  sim->run.dt_stale = TRUE; /* bond stiffness enters the time step */
   return HDEM_OK;
 }
 
@@ -726,7 +726,7 @@ static double
 coordination(HdemSim *sim)
 {
   gint64 n = hdem_sim_ball_total(sim);
-  return n ? 2.0 * (double)sim->pair_contacts / (double)n : 0.0;
+  return n ? 2.0 * (double)sim->stats.pair_contacts / (double)n : 0.0;
 }
 
 static int

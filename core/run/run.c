@@ -182,9 +182,10 @@ progress_mode(const HdemRunOptions *opt)
 static double
 progress_eta(const HdemSim *sim, double start, char eta[32])
 {
-  double frac = isfinite(sim->duration)       ? sim->time / sim->duration
-                : sim->max_steps < G_MAXINT64 ? (double)sim->step / (double)sim->max_steps
-                                              : NAN;
+  double frac = isfinite(sim->run.duration) ? sim->run.time / sim->run.duration
+                : sim->run.max_steps < G_MAXINT64
+                    ? (double)sim->run.step / (double)sim->run.max_steps
+                    : NAN;
   double elapsed = (g_get_monotonic_time() - start) / 1e6;
   eta[0] = '\0';
   if (isfinite(frac) && frac > 0.001) {
@@ -200,7 +201,8 @@ progress_line(const HdemSim *sim, const char *dir, double start)
 {
   char eta[32];
   double frac = progress_eta(sim, start, eta);
-  g_printerr("hempdem: %s: step %" G_GINT64_FORMAT ", t = %.4g s", dir, sim->step, sim->time);
+  g_printerr("hempdem: %s: step %" G_GINT64_FORMAT ", t = %.4g s", dir, sim->run.step,
+             sim->run.time);
   if (isfinite(frac)) g_printerr(" (%.1f %%)%s", 100 * frac, eta);
   g_printerr("\n");
 }
@@ -209,10 +211,10 @@ progress_line(const HdemSim *sim, const char *dir, double start)
 static guint
 tell_warnings(const HdemSim *sim, const char *dir, guint told, gboolean bar)
 {
-  for (guint k = told; k < sim->warnings->len; k++)
+  for (guint k = told; k < sim->measures.warnings->len; k++)
     g_printerr("%shempdem: %s: warning: %s\n", bar ? "\n" : "", dir,
-               (const char *)g_ptr_array_index(sim->warnings, k));
-  return sim->warnings->len;
+               (const char *)g_ptr_array_index(sim->measures.warnings, k));
+  return sim->measures.warnings->len;
 }
 
 static void
@@ -226,7 +228,7 @@ progress(const HdemSim *sim, double start, gboolean final)
   for (int k = 0; k < width; k++) bar[k] = k < fill ? '#' : '.';
   bar[width] = '\0';
   fprintf(stderr, "\r[%s] %5.1f%% t=%.4g s step %" G_GINT64_FORMAT "%s   ", bar,
-          isfinite(frac) ? 100 * frac : 0.0, sim->time, sim->step, eta);
+          isfinite(frac) ? 100 * frac : 0.0, sim->run.time, sim->run.step, eta);
   if (final) fprintf(stderr, "\n");
   fflush(stderr);
 }
@@ -234,28 +236,30 @@ progress(const HdemSim *sim, double start, gboolean final)
 static gboolean
 finished(HdemSim *sim, GError **error)
 {
-  if (sim->stop_requested) return TRUE;
-  if (sim->step >= sim->max_steps) {
-    if (!sim->stop_reason) sim->stop_reason = g_strdup("solver.max_steps reached");
+  if (sim->run.stop_requested) return TRUE;
+  if (sim->run.step >= sim->run.max_steps) {
+    if (!sim->run.stop_reason) sim->run.stop_reason = g_strdup("solver.max_steps reached");
     return TRUE;
   }
-  if (sim->time >= sim->duration - 0.5 * sim->dt) {
-    if (!sim->stop_reason) sim->stop_reason = g_strdup("solver.duration reached");
+  if (sim->run.time >= sim->run.duration - 0.5 * sim->run.dt) {
+    if (!sim->run.stop_reason) sim->run.stop_reason = g_strdup("solver.duration reached");
     return TRUE;
   }
   const HdemMachineClass *mc = sim->machine_cls;
   if (mc->finished) {
-    gboolean clean = sim->error == NULL;
+    gboolean clean = sim->run.error == NULL;
     HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "finished");
     int r = mc->finished(sim->machine, sim);
     hdem_crash_leave(saved);
-    if (clean && sim->error) { /* the hook reported an error: the run fails, whatever it returned */
+    if (clean &&
+        sim->run.error) { /* the hook reported an error: the run fails, whatever it returned */
       GError *e = hdem_sim_take_error(sim, "finished");
       hdem_propagate_prefixed(error, e, "machine %s, finished: ", mc->name);
       return TRUE;
     }
     if (r != 0) {
-      if (!sim->stop_reason) sim->stop_reason = g_strdup_printf("machine %s finished", mc->name);
+      if (!sim->run.stop_reason)
+        sim->run.stop_reason = g_strdup_printf("machine %s finished", mc->name);
       return TRUE;
     }
   }
@@ -282,7 +286,7 @@ snapshot_write_here(HdemSim *sim, HdemResults *res, HdemVtk *vtk, HdemXdmf *xdmf
 {
   if (!hdem_snapshot_write(sim, res, index, error)) return FALSE;
   if (xdmf && !(hdem_results_flush(res, error) &&
-                hdem_xdmf_add(xdmf, index, sim->time, (gsize)sim->balls.n, error)))
+                hdem_xdmf_add(xdmf, index, sim->run.time, (gsize)sim->balls.n, error)))
     return FALSE;
   return vtk == NULL || hdem_vtk_write(vtk, sim, index, error);
 }
@@ -354,7 +358,7 @@ stop_exit_code(void)
 static gboolean
 stop_wanted(const HdemSim *sim)
 {
-  if (stop_at_step >= 0 && sim->step >= stop_at_step && !stop_signal) stop_signal = SIGINT;
+  if (stop_at_step >= 0 && sim->run.step >= stop_at_step && !stop_signal) stop_signal = SIGINT;
   return stop_signal != 0;
 }
 
@@ -385,8 +389,8 @@ checkpoint_now(HdemSim *sim, HdemResults *res, HdemRunState *rs, const Schedule 
   rs->snap_next = snap->next_time;
   rs->ck_next = ck->next_time;
   if (!hdem_checkpoint_write(sim, rs, dir, error)) return FALSE;
-  last->step = sim->step;
-  last->time = sim->time;
+  last->step = sim->run.step;
+  last->time = sim->run.time;
   if (!last->path) last->path = g_build_filename(dir, "checkpoint.h5", NULL);
   return TRUE;
 }
@@ -417,8 +421,8 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
       ok = hdem_results_write_config(res, yaml, &e);
       g_free(yaml);
     }
-    for (guint k = 0; ok && k < sim->histories->len; k++) {
-      HdemHistory *h = g_ptr_array_index(sim->histories, k);
+    for (guint k = 0; ok && k < sim->measures.histories->len; k++) {
+      HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
       int handle = hdem_results_history_reopen(res, h->name, h->flushed, &e);
       ok = handle != -1;
       h->h5 = handle >= 0 ? handle : -1;
@@ -454,8 +458,8 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
   double ck_wall = sim->output.checkpoint_wall;
   LastCheckpoint last = {-1, 0.0, NULL};
   if (resumed) {
-    last.step = sim->step;
-    last.time = sim->time;
+    last.step = sim->run.step;
+    last.time = sim->run.time;
     last.path = g_build_filename(dir, "checkpoint.h5", NULL);
   }
   gint64 last_flush = g_get_monotonic_time(), last_progress = 0, last_ck_wall = last_flush;
@@ -465,32 +469,32 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
 #define SNAPSHOT()                                                                                 \
   do {                                                                                             \
     ok = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &e);                            \
-    rs->snapshot_at = sim->step;                                                                   \
-    double t_ = sim->time;                                                                         \
+    rs->snapshot_at = sim->run.step;                                                               \
+    double t_ = sim->run.time;                                                                     \
     gint64 n_ = hdem_sim_ball_total(sim);                                                          \
     g_array_append_val(rs->snap_time, t_);                                                         \
     g_array_append_val(rs->snap_balls, n_);                                                        \
   } while (0)
-  if (ok && !resumed && schedule_due(&hist, 0, 0.0, sim->dt)) {
+  if (ok && !resumed && schedule_due(&hist, 0, 0.0, sim->run.dt)) {
     ok = hdem_histories_sample(sim, &e);
     rs->sampled_at = 0;
   }
-  if (ok && !resumed && schedule_due(&snap, 0, 0.0, sim->dt)) SNAPSHOT();
+  if (ok && !resumed && schedule_due(&snap, 0, 0.0, sim->run.dt)) SNAPSHOT();
   /* between writes results.h5 is closed, readable while the run goes on */
   if (ok && res) ok = hdem_results_park(res, &e);
   gboolean stopped = FALSE;
   gint64 loop_start = g_get_monotonic_time();
   while (ok && !finished(sim, &e)) {
-    sim->want_energy = schedule_next_due(&hist, sim->step, sim->time, sim->dt);
+    sim->measures.want_energy = schedule_next_due(&hist, sim->run.step, sim->run.time, sim->run.dt);
     ok = hdem_sim_step(sim, &e);
-    if (ok && schedule_due(&hist, sim->step, sim->time, sim->dt)) {
+    if (ok && schedule_due(&hist, sim->run.step, sim->run.time, sim->run.dt)) {
       ok = hdem_histories_sample(sim, &e);
-      rs->sampled_at = sim->step;
+      rs->sampled_at = sim->run.step;
     }
-    gboolean wrote = ok && schedule_due(&snap, sim->step, sim->time, sim->dt);
+    gboolean wrote = ok && schedule_due(&snap, sim->run.step, sim->run.time, sim->run.dt);
     if (wrote) SNAPSHOT();
     gint64 now = g_get_monotonic_time();
-    gboolean ck_due = schedule_due(&ck, sim->step, sim->time, sim->dt);
+    gboolean ck_due = schedule_due(&ck, sim->run.step, sim->run.time, sim->run.dt);
     if (!isnan(ck_wall) && (double)(now - last_ck_wall) >= ck_wall * G_USEC_PER_SEC) ck_due = TRUE;
     if (ok && ck_due) {
       ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
@@ -511,27 +515,29 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
       progress_line(sim, dir, (double)start);
       last_line = now;
     }
-    if (sim->warnings->len > told) told = tell_warnings(sim, dir, told, show_progress);
+    if (sim->measures.warnings->len > told) told = tell_warnings(sim, dir, told, show_progress);
     if (ok && stop_wanted(sim)) {
       stopped = TRUE;
       break;
     }
   }
 #undef SNAPSHOT
-  sim->loop_time = (g_get_monotonic_time() - loop_start) / 1e6;
-  if (stopped && last.step != sim->step && !sim->domain) /* the state at the stop, to resume from */
+  sim->run.loop_time = (g_get_monotonic_time() - loop_start) / 1e6;
+  if (stopped && last.step != sim->run.step &&
+      !sim->domain) /* the state at the stop, to resume from */
     ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
   /* a run that checkpoints keeps the state at its end, before the closing
    * sample and snapshot (which a continued run cuts back), so that
    * `--resume DIR --set solver.duration=...` goes on from there */
   gboolean checkpoints = !isnan(ck.every) || !isnan(ck_wall);
-  if (!stopped && ok && e == NULL && res && !sim->domain && checkpoints && last.step != sim->step)
+  if (!stopped && ok && e == NULL && res && !sim->domain && checkpoints &&
+      last.step != sim->run.step)
     ok = checkpoint_now(sim, res, rs, &hist, &snap, &ck, dir, &last, &e);
-  if (stopped && !sim->stop_reason) /* after the checkpoint: the resumed run has none */
-    sim->stop_reason =
-        g_strdup(stop_at_step >= 0 && sim->step >= stop_at_step ? "--stop-at-step reached"
-                 : stop_signal == SIGTERM                       ? "SIGTERM"
-                                                                : "SIGINT");
+  if (stopped && !sim->run.stop_reason) /* after the checkpoint: the resumed run has none */
+    sim->run.stop_reason =
+        g_strdup(stop_at_step >= 0 && sim->run.step >= stop_at_step ? "--stop-at-step reached"
+                 : stop_signal == SIGTERM                           ? "SIGTERM"
+                                                                    : "SIGINT");
   if (e && last.step >= 0) {
     char *msg = g_strdup_printf("%s (the last good checkpoint is %s, step %" G_GINT64_FORMAT
                                 ", t = %g s: hempdem run --resume %s continues from it)",
@@ -539,7 +545,7 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
     g_free(e->message);
     e->message = msg;
   }
-  if (e == NULL && ok && !stopped && rs->sampled_at != sim->step)
+  if (e == NULL && ok && !stopped && rs->sampled_at != sim->run.step)
     ok = hdem_histories_sample(sim, &e);
   if (show_progress) progress(sim, (double)start, TRUE);
   gboolean run_ok = ok && e == NULL;
@@ -559,25 +565,25 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
   hdem_outflow_summarize(sim); /* what passed, also when the run failed on the way */
   hdem_factories_summarize(sim);
   hdem_reductions_compute(sim, hdem_node_lookup(sim->config, "results"));
-  if (sim->worst_overlap_ratio > sim->max_overlap_warn)
+  if (sim->stats.worst_overlap_ratio > sim->solver.max_overlap_warn)
     hdem_sim_warn(sim,
                   "max overlap %.1f%% of radius at t=%g s (%" G_GINT64_FORMAT
                   " contact evaluations above %.0f%%)",
-                  100 * sim->worst_overlap_ratio, sim->worst_overlap_time, sim->overlap_warnings,
-                  100 * sim->max_overlap_warn);
+                  100 * sim->stats.worst_overlap_ratio, sim->stats.worst_overlap_time,
+                  sim->stats.overlap_warnings, 100 * sim->solver.max_overlap_warn);
   /* whatever happened, keep what was measured */
   GError *fe = NULL;
   if (sim->domain) hdem_domain_gather_begin(sim); /* rank 0 writes every rank's balls */
   if (res) {
     gboolean flushed = hdem_histories_flush(sim, res, &fe);
-    if (flushed && run_ok && !stopped && rs->snapshot_at != sim->step) {
+    if (flushed && run_ok && !stopped && rs->snapshot_at != sim->run.step) {
       flushed = snapshot_write_here(sim, res, vtk, xdmf, (int)rs->snapshots++, &fe); /* gathered */
-      rs->snapshot_at = sim->step;
+      rs->snapshot_at = sim->run.step;
     }
     flushed = flushed && hdem_breakage_write(sim, res, &fe);
     flushed = flushed && hdem_outflow_write(sim, res, &fe);
-    for (guint k = 0; flushed && k < sim->results->len; k++) {
-      const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
+    for (guint k = 0; flushed && k < sim->measures.results->len; k++) {
+      const HdemResult *r = &g_array_index(sim->measures.results, HdemResult, k);
       flushed = hdem_results_summary(res, r->name, r->value, r->unit, &fe);
     }
     if (!flushed && !e) e = g_steal_pointer(&fe);
@@ -595,12 +601,12 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
     g_clear_error(&fe);
     if (!e) status = "failed";
   }
-  if (writer && sim->warnings->len > 0) { /* the new ones, then all once more */
+  if (writer && sim->measures.warnings->len > 0) { /* the new ones, then all once more */
     tell_warnings(sim, dir, told, FALSE);
-    g_printerr("hempdem: %s: %u warning%s (in summary.json too):\n", dir, sim->warnings->len,
-               sim->warnings->len == 1 ? "" : "s");
-    for (guint k = 0; k < sim->warnings->len; k++)
-      g_printerr("  - %s\n", (const char *)g_ptr_array_index(sim->warnings, k));
+    g_printerr("hempdem: %s: %u warning%s (in summary.json too):\n", dir,
+               sim->measures.warnings->len, sim->measures.warnings->len == 1 ? "" : "s");
+    for (guint k = 0; k < sim->measures.warnings->len; k++)
+      g_printerr("  - %s\n", (const char *)g_ptr_array_index(sim->measures.warnings, k));
   }
   if (sim->domain) hdem_domain_gather_end(sim);
   if (e) {
@@ -650,7 +656,7 @@ run_member(const HdemRunOptions *opt, const HdemRegistry *reg, const HdemSweepMe
     g_printerr("hempdem: %s: run failed: %s\n", dir, *error);
   else if (!opt->quiet)
     g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
-               sim->step, sim->time, dir);
+               sim->run.step, sim->run.time, dir);
   return status;
 }
 
@@ -1351,7 +1357,7 @@ hdem_cmd_resume(const HdemRunOptions *opt)
       g_printerr("hempdem: %s: run failed: %s\n", dir, error);
     else if (!opt->quiet)
       g_printerr("hempdem: %s: %s, %" G_GINT64_FORMAT " steps, t = %g s -> %s\n", sim->name, status,
-                 sim->step, sim->time, dir);
+                 sim->run.step, sim->run.time, dir);
     code = strcmp(status, "completed") == 0 ? HDEM_EXIT_OK
            : strcmp(status, "stopped") == 0 ? stop_exit_code()
                                             : HDEM_EXIT_FAILED;
@@ -1406,7 +1412,7 @@ hdem_cmd_check(const HdemRunOptions *opt)
     if (!opt->quiet)
       g_printerr("%s: ok: %s, machine %s, %" G_GINT64_FORMAT " balls, %u walls, dt = %g s%s\n",
                  opt->config_path, sim->name, sim->machine_cls->name, sim->balls.n,
-                 sim->walls.bodies->len, sim->dt, p.members->len > 1 ? " (sweep member)" : "");
+                 sim->walls.bodies->len, sim->run.dt, p.members->len > 1 ? " (sweep member)" : "");
     hdem_sim_free(sim);
   }
   prepared_clear(&p);

@@ -63,8 +63,8 @@ hdem_sweep_add(HdemSweep *sweep, const HdemSweepMember *member, const char *dir,
   e->error = g_strdup(error);
   e->rank = -1;
   e->results = results_new();
-  for (guint k = 0; sim && k < sim->results->len; k++) {
-    const HdemResult *r = &g_array_index(sim->results, HdemResult, k);
+  for (guint k = 0; sim && k < sim->measures.results->len; k++) {
+    const HdemResult *r = &g_array_index(sim->measures.results, HdemResult, k);
     HdemResult c = {g_strdup(r->name), g_strdup(r->unit), r->value};
     g_array_append_val(e->results, c);
   }
