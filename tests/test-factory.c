@@ -31,7 +31,7 @@ factory_sim(const char *factories)
 static double
 quantity(HdemSim *sim, const char *name)
 {
-  const HdemQuantity *q = hdem_quantity_find(sim, name);
+  const HdemQuantity *q = hdem_quantity_find(&sim->measures, name);
   if (!q) g_error("no quantity %s", name);
   double v[3];
   g_assert_cmpint(q->fn(q->data, sim, -1, v), ==, HDEM_OK);

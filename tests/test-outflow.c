@@ -51,7 +51,7 @@ record(HdemSim *sim, gint64 k)
 static double
 quantity(HdemSim *sim, const char *name)
 {
-  const HdemQuantity *q = hdem_quantity_find(sim, name);
+  const HdemQuantity *q = hdem_quantity_find(&sim->measures, name);
   if (!q) g_error("no quantity %s", name);
   double v[3];
   g_assert_cmpint(q->fn(q->data, sim, -1, v), ==, HDEM_OK);

@@ -115,7 +115,7 @@ test_motion(void)
 static double
 sep_quantity(HdemSim *sim, const char *name)
 {
-  const HdemQuantity *q = hdem_quantity_find(sim, name);
+  const HdemQuantity *q = hdem_quantity_find(&sim->measures, name);
   g_assert_nonnull(q);
   double v[3];
   g_assert_cmpint(q->fn(q->data, sim, -1, v), ==, HDEM_OK);

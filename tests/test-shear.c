@@ -9,7 +9,7 @@
 static double
 quantity(HdemSim *sim, const char *name)
 {
-  const HdemQuantity *q = hdem_quantity_find(sim, name);
+  const HdemQuantity *q = hdem_quantity_find(&sim->measures, name);
   g_assert_nonnull(q);
   double v = NAN;
   g_assert_cmpint(q->fn(q->data, sim, -1, &v), ==, HDEM_OK);

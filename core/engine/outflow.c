@@ -321,7 +321,7 @@ static void
 publish(HdemSim *sim, const char *name, const char *unit, guint32 flags, OutflowTag tag,
         gint32 outlet, gint32 pclass)
 {
-  if (hdem_quantity_find(sim, name)) return; /* a machine published it already */
+  if (hdem_quantity_find(&sim->measures, name)) return; /* a machine published it already */
   OutflowQuantity *q = g_new(OutflowQuantity, 1);
   q->tag = tag, q->outlet = outlet, q->pclass = pclass;
   g_ptr_array_add(sim->owned, q); /* freed with the sim */

@@ -15,7 +15,7 @@ hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, gu
 {
   if (!name || !*name || !fn || (dims != 1 && dims != 3))
     return sim->host->error(sim, "quantity_add: needs a name, a function and dims 1 or 3");
-  if (hdem_quantity_find(sim, name))
+  if (hdem_quantity_find(&sim->measures, name))
     return sim->host->error(sim, "quantity '%s' is published twice", name);
   HdemQuantity *q = g_new0(HdemQuantity, 1);
   q->name = g_strdup(name);
@@ -30,10 +30,10 @@ hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, gu
 }
 
 const HdemQuantity *
-hdem_quantity_find(const HdemSim *sim, const char *name)
+hdem_quantity_find(const HdemMeasures *m, const char *name)
 {
-  for (guint i = 0; i < sim->measures.quantities->len; i++) {
-    const HdemQuantity *q = g_ptr_array_index(sim->measures.quantities, i);
+  for (guint i = 0; i < m->quantities->len; i++) {
+    const HdemQuantity *q = g_ptr_array_index(m->quantities, i);
     if (strcmp(q->name, name) == 0) return q;
   }
   return NULL;

@@ -391,7 +391,7 @@ double hdem_sim_potential_energy(const HdemSim *sim);
 
 /* Quantities (quantities.c). */
 void hdem_quantities_register_builtin(HdemSim *sim);
-const HdemQuantity *hdem_quantity_find(const HdemSim *sim, const char *name);
+const HdemQuantity *hdem_quantity_find(const HdemMeasures *m, const char *name);
 int hdem_quantity_add(HdemSim *sim, const char *name, const char *unit, int dims, guint32 flags,
                       HdemQuantityFn fn, void *data);
 

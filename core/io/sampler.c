@@ -8,7 +8,7 @@
 #include "plugin/crash.h"
 
 static HdemHistory *
-series_new(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select, int component)
+series_new(HdemMeasures *m, const char *name, const HdemQuantity *q, gint64 select, int component)
 {
   HdemHistory *h = g_new0(HdemHistory, 1);
   h->name = g_strdup(name);
@@ -22,16 +22,15 @@ series_new(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select,
   h->min = HUGE_VAL;
   h->max = -HUGE_VAL;
   h->last = NAN;
-  g_ptr_array_add(sim->measures.histories, h);
+  g_ptr_array_add(m->histories, h);
   return h;
 }
 
 static gboolean
-name_taken(const HdemSim *sim, const char *name)
+name_taken(const HdemMeasures *m, const char *name)
 {
-  for (guint i = 0; i < sim->measures.histories->len; i++)
-    if (strcmp(((HdemHistory *)g_ptr_array_index(sim->measures.histories, i))->name, name) == 0)
-      return TRUE;
+  for (guint i = 0; i < m->histories->len; i++)
+    if (strcmp(((HdemHistory *)g_ptr_array_index(m->histories, i))->name, name) == 0) return TRUE;
   return FALSE;
 }
 
@@ -47,7 +46,7 @@ add_series(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select,
     }
     char *series =
         (q->dims == 3 && component < 0) ? g_strdup_printf("%s.%s", name, axes[c]) : g_strdup(name);
-    if (name_taken(sim, series)) {
+    if (name_taken(&sim->measures, series)) {
       if (where)
         hdem_node_set_error(error, where, "a history named '%s' exists already", series);
       else
@@ -56,7 +55,8 @@ add_series(HdemSim *sim, const char *name, const HdemQuantity *q, gint64 select,
       g_free(series);
       return FALSE;
     }
-    series_new(sim, series, q, select, q->dims == 1 ? 0 : (component >= 0 ? component : c));
+    series_new(&sim->measures, series, q, select,
+               q->dims == 1 ? 0 : (component >= 0 ? component : c));
     g_free(series);
   }
   return TRUE;
@@ -90,7 +90,7 @@ add_entry(HdemSim *sim, const HdemNode *item, GError **error)
   Entry e = {0};
   if (!hdem_params_read(item, entry_table, &e, NULL, error)) return FALSE;
   gboolean ok = TRUE;
-  const HdemQuantity *q = hdem_quantity_find(sim, e.quantity);
+  const HdemQuantity *q = hdem_quantity_find(&sim->measures, e.quantity);
   const HdemNode *qnode = hdem_node_lookup(item, "quantity");
   if (!q) {
     const char **names = g_new(const char *, sim->measures.quantities->len);
@@ -194,11 +194,11 @@ hdem_histories_sample(HdemSim *sim, GError **error)
 }
 
 gboolean
-hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error)
+hdem_histories_flush(HdemMeasures *m, HdemResults *res, GError **error)
 {
   if (!res) return TRUE; /* a rank that does not write (domain.h) */
-  for (guint k = 0; k < sim->measures.histories->len; k++) {
-    HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
+  for (guint k = 0; k < m->histories->len; k++) {
+    HdemHistory *h = g_ptr_array_index(m->histories, k);
     if (h->h5 < 0 && (h->h5 = hdem_results_history_add(res, h->name, h->unit, error)) < 0)
       return FALSE;
     guint n = h->t->len - h->flushed;

@@ -17,7 +17,7 @@ gboolean hdem_histories_setup(HdemSim *sim, const HdemNode *list, GError **error
 gboolean hdem_histories_sample(HdemSim *sim, GError **error);
 
 /* Writes the samples not yet in the file (creating the datasets first). */
-gboolean hdem_histories_flush(HdemSim *sim, HdemResults *res, GError **error);
+gboolean hdem_histories_flush(HdemMeasures *m, HdemResults *res, GError **error);
 
 /* Writes /snapshots/<index> (with `fragment` and the walls' pose in walls/<name>)
  * and /bonds/<index> of the current state. */

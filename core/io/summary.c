@@ -120,6 +120,69 @@ summary_fills(HdemJson *j, const HdemSim *sim)
   hdem_json_end_array(j);
 }
 
+/* `"histories": {...}`: unit, samples, last, min and max of each series. */
+static void
+summary_histories(HdemJson *j, const HdemMeasures *m)
+{
+  hdem_json_begin_object(j);
+  for (guint k = 0; k < m->histories->len; k++) {
+    const HdemHistory *h = g_ptr_array_index(m->histories, k);
+    hdem_json_key(j, h->name);
+    hdem_json_begin_object(j);
+    hdem_json_key(j, "unit");
+    hdem_json_string(j, h->unit);
+    hdem_json_key(j, "samples");
+    hdem_json_int(j, h->t->len);
+    hdem_json_key(j, "last");
+    hdem_json_number(j, h->last);
+    hdem_json_key(j, "min");
+    hdem_json_number(j, h->t->len ? h->min : NAN);
+    hdem_json_key(j, "max");
+    hdem_json_number(j, h->t->len ? h->max : NAN);
+    hdem_json_end_object(j);
+  }
+  hdem_json_end_object(j);
+}
+
+/* The run's clock and stop with the wall-clock times: summary.json's
+ * stop_reason, steps, timestep_s, simulated_time_s, wall_time_s, loop_time_s,
+ * phase_times_s and threads. */
+static void
+summary_run(HdemJson *j, const HdemRun *run, double wall_time)
+{
+  if (run->stop_reason) {
+    hdem_json_key(j, "stop_reason");
+    hdem_json_string(j, run->stop_reason);
+  }
+  hdem_json_key(j, "steps");
+  hdem_json_int(j, run->step);
+  hdem_json_key(j, "timestep_s");
+  hdem_json_number(j, run->dt);
+  hdem_json_key(j, "simulated_time_s");
+  hdem_json_number(j, run->time);
+  hdem_json_key(j, "wall_time_s");
+  hdem_json_number(j, wall_time);
+  hdem_json_key(j, "loop_time_s");
+  hdem_json_number(j, run->loop_time);
+  /* where the loop's time went; "output" is the rest: histories, snapshots, progress */
+  hdem_json_key(j, "phase_times_s");
+  hdem_json_begin_object(j);
+  const double phases[] = {run->phase.integrate, run->phase.neighbor, run->phase.forces,
+                           run->phase.machine, run->phase.outflow};
+  const char *names[] = {"integrate", "neighbor", "forces", "machine", "outflow"};
+  double rest = run->loop_time;
+  for (guint k = 0; k < G_N_ELEMENTS(phases); k++) {
+    hdem_json_key(j, names[k]);
+    hdem_json_number(j, phases[k]);
+    rest -= phases[k];
+  }
+  hdem_json_key(j, "output");
+  hdem_json_number(j, MAX(rest, 0.0));
+  hdem_json_end_object(j);
+  hdem_json_key(j, "threads");
+  hdem_json_int(j, run->threads);
+}
+
 void
 hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const char *error,
                    double wall_time)
@@ -137,37 +200,7 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
     hdem_json_key(j, "error");
     hdem_json_string(j, error);
   }
-  if (sim->run.stop_reason) {
-    hdem_json_key(j, "stop_reason");
-    hdem_json_string(j, sim->run.stop_reason);
-  }
-  hdem_json_key(j, "steps");
-  hdem_json_int(j, sim->run.step);
-  hdem_json_key(j, "timestep_s");
-  hdem_json_number(j, sim->run.dt);
-  hdem_json_key(j, "simulated_time_s");
-  hdem_json_number(j, sim->run.time);
-  hdem_json_key(j, "wall_time_s");
-  hdem_json_number(j, wall_time);
-  hdem_json_key(j, "loop_time_s");
-  hdem_json_number(j, sim->run.loop_time);
-  /* where the loop's time went; "output" is the rest: histories, snapshots, progress */
-  hdem_json_key(j, "phase_times_s");
-  hdem_json_begin_object(j);
-  const double phases[] = {sim->run.phase.integrate, sim->run.phase.neighbor, sim->run.phase.forces,
-                           sim->run.phase.machine, sim->run.phase.outflow};
-  const char *names[] = {"integrate", "neighbor", "forces", "machine", "outflow"};
-  double rest = sim->run.loop_time;
-  for (guint k = 0; k < G_N_ELEMENTS(phases); k++) {
-    hdem_json_key(j, names[k]);
-    hdem_json_number(j, phases[k]);
-    rest -= phases[k];
-  }
-  hdem_json_key(j, "output");
-  hdem_json_number(j, MAX(rest, 0.0));
-  hdem_json_end_object(j);
-  hdem_json_key(j, "threads");
-  hdem_json_int(j, sim->run.threads);
+  summary_run(j, &sim->run, wall_time);
   if (sim->domain) { /* written while rank 0 holds every rank's balls (domain.h) */
     hdem_json_key(j, "ranks");
     hdem_json_int(j, hdem_mpi_size());
@@ -223,24 +256,7 @@ hdem_summary_write(HdemJson *j, const HdemSim *sim, const char *status, const ch
   hdem_json_key(j, "results");
   hdem_summary_results(j, sim->measures.results);
   hdem_json_key(j, "histories");
-  hdem_json_begin_object(j);
-  for (guint k = 0; k < sim->measures.histories->len; k++) {
-    const HdemHistory *h = g_ptr_array_index(sim->measures.histories, k);
-    hdem_json_key(j, h->name);
-    hdem_json_begin_object(j);
-    hdem_json_key(j, "unit");
-    hdem_json_string(j, h->unit);
-    hdem_json_key(j, "samples");
-    hdem_json_int(j, h->t->len);
-    hdem_json_key(j, "last");
-    hdem_json_number(j, h->last);
-    hdem_json_key(j, "min");
-    hdem_json_number(j, h->t->len ? h->min : NAN);
-    hdem_json_key(j, "max");
-    hdem_json_number(j, h->t->len ? h->max : NAN);
-    hdem_json_end_object(j);
-  }
-  hdem_json_end_object(j);
+  summary_histories(j, &sim->measures);
   hdem_json_key(j, "warnings");
   hdem_json_begin_array(j);
   for (guint k = 0; k < sim->measures.warnings->len; k++)

@@ -694,7 +694,7 @@ material_set(HdemSim *sim, int32_t material, const char *key, double value)
 static int
 quantity_get(HdemSim *sim, const char *name, int64_t select, double *out)
 {
-  const HdemQuantity *q = name ? hdem_quantity_find(sim, name) : NULL;
+  const HdemQuantity *q = name ? hdem_quantity_find(&sim->measures, name) : NULL;
   if (!q) return sim->host->error(sim, "quantity_get: no quantity is named '%s'", name ? name : "");
   return q->fn(q->data, sim, select, out);
 }

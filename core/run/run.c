@@ -180,12 +180,11 @@ progress_mode(const HdemRunOptions *opt)
 
 /* Fraction of the run done (NAN when it has no end) and " ETA h:mm:ss". */
 static double
-progress_eta(const HdemSim *sim, double start, char eta[32])
+progress_eta(const HdemRun *run, double start, char eta[32])
 {
-  double frac = isfinite(sim->run.duration) ? sim->run.time / sim->run.duration
-                : sim->run.max_steps < G_MAXINT64
-                    ? (double)sim->run.step / (double)sim->run.max_steps
-                    : NAN;
+  double frac = isfinite(run->duration)       ? run->time / run->duration
+                : run->max_steps < G_MAXINT64 ? (double)run->step / (double)run->max_steps
+                                              : NAN;
   double elapsed = (g_get_monotonic_time() - start) / 1e6;
   eta[0] = '\0';
   if (isfinite(frac) && frac > 0.001) {
@@ -197,54 +196,62 @@ progress_eta(const HdemSim *sim, double start, char eta[32])
 
 /* One line for a log (stderr not a terminal). */
 static void
-progress_line(const HdemSim *sim, const char *dir, double start)
+progress_line(const HdemRun *run, const char *dir, double start)
 {
   char eta[32];
-  double frac = progress_eta(sim, start, eta);
-  g_printerr("hempdem: %s: step %" G_GINT64_FORMAT ", t = %.4g s", dir, sim->run.step,
-             sim->run.time);
+  double frac = progress_eta(run, start, eta);
+  g_printerr("hempdem: %s: step %" G_GINT64_FORMAT ", t = %.4g s", dir, run->step, run->time);
   if (isfinite(frac)) g_printerr(" (%.1f %%)%s", 100 * frac, eta);
   g_printerr("\n");
 }
 
 /* Prints the warnings from index `told` on, as they arise; returns their count. */
 static guint
-tell_warnings(const HdemSim *sim, const char *dir, guint told, gboolean bar)
+tell_warnings(const HdemMeasures *m, const char *dir, guint told, gboolean bar)
 {
-  for (guint k = told; k < sim->measures.warnings->len; k++)
+  for (guint k = told; k < m->warnings->len; k++)
     g_printerr("%shempdem: %s: warning: %s\n", bar ? "\n" : "", dir,
-               (const char *)g_ptr_array_index(sim->measures.warnings, k));
-  return sim->measures.warnings->len;
+               (const char *)g_ptr_array_index(m->warnings, k));
+  return m->warnings->len;
 }
 
 static void
-progress(const HdemSim *sim, double start, gboolean final)
+progress(const HdemRun *run, double start, gboolean final)
 {
   char eta[32];
-  double frac = progress_eta(sim, start, eta);
+  double frac = progress_eta(run, start, eta);
   const int width = 30;
   int fill = isfinite(frac) ? (int)(CLAMP(frac, 0, 1) * width) : 0;
   char bar[64];
   for (int k = 0; k < width; k++) bar[k] = k < fill ? '#' : '.';
   bar[width] = '\0';
   fprintf(stderr, "\r[%s] %5.1f%% t=%.4g s step %" G_GINT64_FORMAT "%s   ", bar,
-          isfinite(frac) ? 100 * frac : 0.0, sim->run.time, sim->run.step, eta);
+          isfinite(frac) ? 100 * frac : 0.0, run->time, run->step, eta);
   if (final) fprintf(stderr, "\n");
   fflush(stderr);
+}
+
+/* Whether the run is stopped or at solver.max_steps or solver.duration (then
+ * with that stop reason, unless it has one). */
+static gboolean
+limit_reached(HdemRun *run)
+{
+  if (run->stop_requested) return TRUE;
+  if (run->step >= run->max_steps) {
+    if (!run->stop_reason) run->stop_reason = g_strdup("solver.max_steps reached");
+    return TRUE;
+  }
+  if (run->time >= run->duration - 0.5 * run->dt) {
+    if (!run->stop_reason) run->stop_reason = g_strdup("solver.duration reached");
+    return TRUE;
+  }
+  return FALSE;
 }
 
 static gboolean
 finished(HdemSim *sim, GError **error)
 {
-  if (sim->run.stop_requested) return TRUE;
-  if (sim->run.step >= sim->run.max_steps) {
-    if (!sim->run.stop_reason) sim->run.stop_reason = g_strdup("solver.max_steps reached");
-    return TRUE;
-  }
-  if (sim->run.time >= sim->run.duration - 0.5 * sim->run.dt) {
-    if (!sim->run.stop_reason) sim->run.stop_reason = g_strdup("solver.duration reached");
-    return TRUE;
-  }
+  if (limit_reached(&sim->run)) return TRUE;
   const HdemMachineClass *mc = sim->machine_cls;
   if (mc->finished) {
     gboolean clean = sim->run.error == NULL;
@@ -384,7 +391,7 @@ checkpoint_now(HdemSim *sim, HdemResults *res, HdemRunState *rs, const Schedule 
                GError **error)
 {
   /* results.h5 holds every row the checkpoint counts as flushed */
-  if (!hdem_histories_flush(sim, res, error)) return FALSE;
+  if (!hdem_histories_flush(&sim->measures, res, error)) return FALSE;
   rs->hist_next = hist->next_time;
   rs->snap_next = snap->next_time;
   rs->ck_next = ck->next_time;
@@ -465,7 +472,7 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
   gint64 last_flush = g_get_monotonic_time(), last_progress = 0, last_ck_wall = last_flush;
   gint64 last_line = last_flush, line_every = (gint64)(progress_line_every() * G_USEC_PER_SEC);
   /* warnings are printed as they arise (rank 0 writes for all) and listed at the end */
-  guint told = writer ? tell_warnings(sim, dir, 0, FALSE) : G_MAXUINT;
+  guint told = writer ? tell_warnings(&sim->measures, dir, 0, FALSE) : G_MAXUINT;
 #define SNAPSHOT()                                                                                 \
   do {                                                                                             \
     ok = snapshot_write(sim, res, vtk, xdmf, (int)rs->snapshots++, &e);                            \
@@ -502,20 +509,21 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
       wrote = TRUE;
     }
     if (ok && now - last_flush > 2 * G_USEC_PER_SEC) {
-      ok = hdem_histories_flush(sim, res, &e);
+      ok = hdem_histories_flush(&sim->measures, res, &e);
       last_flush = now;
       wrote = TRUE;
     }
     if (ok && wrote && res) ok = hdem_results_park(res, &e);
     if (show_progress && now - last_progress > G_USEC_PER_SEC / 4) {
-      progress(sim, (double)start, FALSE);
+      progress(&sim->run, (double)start, FALSE);
       last_progress = now;
     }
     if (shown == PROGRESS_LINES && now - last_line >= line_every) {
-      progress_line(sim, dir, (double)start);
+      progress_line(&sim->run, dir, (double)start);
       last_line = now;
     }
-    if (sim->measures.warnings->len > told) told = tell_warnings(sim, dir, told, show_progress);
+    if (sim->measures.warnings->len > told)
+      told = tell_warnings(&sim->measures, dir, told, show_progress);
     if (ok && stop_wanted(sim)) {
       stopped = TRUE;
       break;
@@ -547,7 +555,7 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
   }
   if (e == NULL && ok && !stopped && rs->sampled_at != sim->run.step)
     ok = hdem_histories_sample(sim, &e);
-  if (show_progress) progress(sim, (double)start, TRUE);
+  if (show_progress) progress(&sim->run, (double)start, TRUE);
   gboolean run_ok = ok && e == NULL;
   const HdemMachineClass *mc = sim->machine_cls;
   HdemCrashFrame saved = hdem_crash_enter(sim->machine_plugin, "summarize");
@@ -575,7 +583,7 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
   GError *fe = NULL;
   if (sim->domain) hdem_domain_gather_begin(sim); /* rank 0 writes every rank's balls */
   if (res) {
-    gboolean flushed = hdem_histories_flush(sim, res, &fe);
+    gboolean flushed = hdem_histories_flush(&sim->measures, res, &fe);
     if (flushed && run_ok && !stopped && rs->snapshot_at != sim->run.step) {
       flushed = snapshot_write_here(sim, res, vtk, xdmf, (int)rs->snapshots++, &fe); /* gathered */
       rs->snapshot_at = sim->run.step;
@@ -602,7 +610,7 @@ run_sim(HdemSim *sim, const char *dir, Progress shown, HdemRunState *resumed, ch
     if (!e) status = "failed";
   }
   if (writer && sim->measures.warnings->len > 0) { /* the new ones, then all once more */
-    tell_warnings(sim, dir, told, FALSE);
+    tell_warnings(&sim->measures, dir, told, FALSE);
     g_printerr("hempdem: %s: %u warning%s (in summary.json too):\n", dir,
                sim->measures.warnings->len, sim->measures.warnings->len == 1 ? "" : "s");
     for (guint k = 0; k < sim->measures.warnings->len; k++)
