@@ -67,10 +67,12 @@ foreach name, src : engine_tests
 endforeach
 
 python3 = find_program('/usr/bin/python3', 'python3')
-# the layers (docs/architecture.md): plugins include only the ABI header, and a core
-# folder includes only from itself and the folders below it
-test('layers', python3, args : [files('test_layers.py'), meson.project_source_root()],
-  suite : 'unit')
+# the layers (docs/architecture.md): plugins include only the ABI header, a core folder
+# includes only from itself and the folders below it, and no calls go in a cycle between
+# core files (read from the objects of the core library and the executable with nm)
+test('layers', python3, args : [files('test_layers.py'), meson.project_source_root(),
+                                meson.project_build_root()],
+  depends : [hempdem_core, hempdem_exe], suite : 'unit')
 test('cli', python3, args : [files('test_cli.py'), hempdem_exe, test_plugin_dir],
   depends : [hempdem_exe] + test_plugins + tree_plugins, timeout : 600, suite : 'cli')
 test('plot', python3, args : [files('test_plot.py'), hempdem_exe],

@@ -13,16 +13,28 @@ Core: a file of core/<folder>/ includes core headers by their path below
 core/ ("engine/sim.h"), from its own folder or from a folder below it in
 LAYERS, never from one above or beside it.
 
-Usage: test_layers.py SOURCE_ROOT
+Calls: no cycle between the files of the core (cli/ included). The call
+graph is read from the object files of the build: `nm` lists what each
+object defines (global symbols, functions and data) and what it uses but
+does not define; a use of a symbol that another core file defines is an
+edge from the user to the definer. Every strongly connected component of
+that graph with more than one file is a cycle, and the test fails listing
+its files and the symbols on each edge, unless ALLOWED_CYCLES names it.
+A call between two folders goes downwards in LAYERS as the includes do.
+
+Usage: test_layers.py SOURCE_ROOT BUILD_ROOT
 """
+import collections
 import os
 import re
 import shutil
+import subprocess
 import sys
 import tempfile
 import unittest
 
 SOURCE = None
+BUILD = None
 
 # bottom to top; a folder may include from its own folder and from folders of
 # a lower rank (folders of one rank do not include each other)
@@ -180,6 +192,132 @@ def core_violations(root):
     return bad, checked
 
 
+# Cycles between core files that are known and not cut yet: each a set of
+# files (core/-relative), with why it is still there. A cycle not listed
+# fails, and so does a listed one that is gone (take it out).
+ALLOWED_CYCLES = []
+
+# where meson puts the objects of the core library and of the executable
+# (cli/), and the prefix it gives their names
+OBJECT_DIRS = [(os.path.join("core", "libhempdem-core.a.p"), ""), ("hempdem.p", "core_")]
+
+
+def core_sources(root):
+    """The core's .c files below core/, as "engine/sim.c"."""
+    core = os.path.join(root, "core")
+    out = []
+    for folder in sorted(os.listdir(core)):
+        if folder in RANK:
+            out += [folder + "/" + f for f in sorted(os.listdir(os.path.join(core, folder)))
+                    if f.endswith(".c")]
+    return out
+
+
+def symbols(obj):
+    """(defined global symbols, undefined symbols) of an object file."""
+    nm = os.environ.get("NM", "nm")
+    out = subprocess.run([nm, "-P", obj], capture_output=True, text=True, check=True).stdout
+    defined, undefined = set(), set()
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) < 2:
+            continue
+        name, kind = parts[0], parts[1]
+        if kind == "U":
+            undefined.add(name)
+        elif kind.isupper() and kind not in "AN":  # global text, data, bss, weak, common
+            defined.add(name)
+    return defined, undefined
+
+
+def call_graph(root, build):
+    """({file: {file it uses: [symbols]}}, [core files without an object])."""
+    objects, missing = {}, []
+    for src in core_sources(root):
+        name = src.replace("/", "_") + ".o"
+        for d, prefix in OBJECT_DIRS:
+            path = os.path.join(build, d, prefix + name)
+            if os.path.isfile(path):
+                objects[src] = path
+                break
+        else:
+            missing.append(src)
+    owner, uses = {}, {}
+    for src, obj in objects.items():
+        defined, uses[src] = symbols(obj)
+        for sym in defined:
+            owner.setdefault(sym, src)
+    graph = {src: collections.defaultdict(list) for src in objects}
+    for src in objects:
+        for sym in sorted(uses[src]):
+            other = owner.get(sym)
+            if other and other != src:
+                graph[src][other].append(sym)
+    return graph, missing
+
+
+def cycles(graph):
+    """The strongly connected components of more than one node, each sorted."""
+    index, low, stack, on_stack, out = {}, {}, [], set(), []
+
+    def visit(v):  # Tarjan
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(out)
+
+
+def cycle_violations(graph, allowed):
+    """Messages for every cycle not allowed and every allowed one that is gone."""
+    bad = []
+    found = cycles(graph)
+    for comp in found:
+        if set(comp) in [set(a) for a in allowed]:
+            continue
+        lines = [f"a cycle between {len(comp)} files: " + ", ".join(comp)]
+        for a in comp:
+            for b in sorted(graph[a]):
+                if b in comp:
+                    lines.append(f"  {a} -> {b}: " + ", ".join(graph[a][b]))
+        bad.append("\n".join(lines))
+    for a in allowed:
+        if sorted(a) not in found:
+            bad.append("ALLOWED_CYCLES names a cycle that is gone: " + ", ".join(sorted(a)))
+    return bad
+
+
+def upward_calls(graph):
+    """Messages for every call from a folder to one above or beside it."""
+    bad = []
+    for a in sorted(graph):
+        for b in sorted(graph[a]):
+            fa, fb = a.split("/")[0], b.split("/")[0]
+            if fa != fb and RANK[fb] >= RANK[fa]:
+                bad.append(f"{a} -> {b}: " + ", ".join(graph[a][b]) +
+                           f": {fa}/ may call only its own folder and the layers below it")
+    return bad
+
+
 class Layers(unittest.TestCase):
     def test_plugins_include_only_the_abi(self):
         bad, checked = plugin_violations(SOURCE)
@@ -225,6 +363,49 @@ class Layers(unittest.TestCase):
                     self.assertIn(rel, found[0])
 
 
+class Calls(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.graph, cls.missing = call_graph(SOURCE, BUILD)
+
+    def test_the_objects_are_found(self):
+        self.assertEqual(self.missing, [], "core files without an object in the build")
+        edges = sum(len(v) for v in self.graph.values())
+        self.assertGreater(edges, 200, "the call graph has too few edges: nm found nothing?")
+        # a call that is there as long as the step evaluates forces
+        self.assertIn("hdem_sim_forces", self.graph["engine/sim.c"]["engine/forces.c"])
+
+    def test_no_cycles_between_files(self):
+        bad = cycle_violations(self.graph, ALLOWED_CYCLES)
+        if bad:
+            self.fail("\n" + "\n".join(bad))
+
+    def test_calls_go_downwards(self):
+        bad = upward_calls(self.graph)
+        if bad:
+            self.fail("\n" + "\n".join(bad))
+
+    def test_the_checks_catch_cycles(self):
+        """The checks themselves, on small graphs."""
+        def g(*edges):
+            out = collections.defaultdict(lambda: collections.defaultdict(list))
+            for a, b in edges:
+                out[a][b].append("f")
+                out[b]
+            return out
+        self.assertEqual(cycles(g(("a", "b"), ("b", "c"))), [])
+        self.assertEqual(cycles(g(("a", "b"), ("b", "a"))), [["a", "b"]])
+        ring = g(("a", "b"), ("b", "c"), ("c", "a"), ("c", "d"), ("d", "e"), ("e", "d"))
+        self.assertEqual(cycles(ring), [["a", "b", "c"], ["d", "e"]])
+        self.assertEqual(len(cycle_violations(ring, [])), 2)
+        self.assertEqual(len(cycle_violations(ring, [{"d", "e"}])), 1)
+        self.assertEqual(len(cycle_violations(g(("a", "b")), [{"a", "b"}])), 1)  # gone
+        self.assertEqual(upward_calls(g(("engine/sim.c", "config/units.c"))), [])
+        self.assertEqual(len(upward_calls(g(("engine/sim.c", "io/json.c")))), 1)
+        self.assertEqual(len(upward_calls(g(("io/vtk.c", "build/stl.c")))), 1)
+
+
 if __name__ == "__main__":
     SOURCE = os.path.abspath(sys.argv.pop(1))
+    BUILD = os.path.abspath(sys.argv.pop(1))
     unittest.main(verbosity=2)
