@@ -199,6 +199,18 @@ hdem_domain_store_len(const HdemDomain *d)
   return d->n_owned + d->n_ghost;
 }
 
+gint64
+hdem_sim_ball_total(const HdemSim *sim)
+{
+  return sim->domain ? hdem_domain_ball_total(sim->domain) : sim->balls.n;
+}
+
+gint64
+hdem_sim_store_len(const HdemSim *sim)
+{
+  return sim->domain ? MAX(sim->balls.n, hdem_domain_store_len(sim->domain)) : sim->balls.n;
+}
+
 /* ---------------- the cut ---------------- */
 
 /* Cuts the slabs where the cumulative ball count along the axis reaches

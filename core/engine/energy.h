@@ -1,5 +1,6 @@
 /* energy.h — the energy ledger of a run: what the contacts and bonds hold
- * now, and what was dissipated, put in or carried out since the start.
+ * now, and what was dissipated, put in or carried out since the start; and
+ * the kinetic and potential energies of the balls now (energy.c).
  *
  * The phases that book a term write it here (sim.c: damping and the walls'
  * work; forces.c: contacts and bonds; outflow.c: the pieces that left);
@@ -10,6 +11,7 @@
 #pragma once
 
 #include <glib.h>
+#include "hempdem-plugin.h"
 
 G_BEGIN_DECLS
 
@@ -25,5 +27,14 @@ typedef struct {
   double inflow;              /* J of kinetic + potential energy brought in by the balls
                                  particle factories inserted so far */
 } HdemEnergyLedger;
+
+/* Kinetic energy (J) of the balls and clumps, translation and rotation: a
+ * clump's members count through their clump (released clumps through their
+ * balls). Summed in blocks of HDEM_BALL_BLOCK balls, so the value does not
+ * depend on the threads; over MPI ranks the sum over all ranks. */
+double hdem_sim_kinetic_energy(const HdemSim *sim);
+/* Potential energy (J) in gravity, -m g . x over the balls and clumps (zero
+ * at the origin), summed as the kinetic energy. */
+double hdem_sim_potential_energy(const HdemSim *sim);
 
 G_END_DECLS

@@ -766,6 +766,16 @@ hdem_sim_chunk_pairs(HdemSim *sim)
   row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->work.chunks_pairs);
 }
 
+const gint64 *
+hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n)
+{
+  const GArray *b = sim->work.chunks_pairs;
+  *n = 0;
+  if (b->len < 3 || g_array_index(b, gint64, b->len - 1) != sim->balls.n) return NULL;
+  *n = (gint64)b->len - 1;
+  return (const gint64 *)b->data;
+}
+
 /* Fixed chunks of CHUNK entries (bonds). */
 static GArray *
 entry_chunks(gint64 n, GArray *bounds)

@@ -1,6 +1,17 @@
 /* rebuild.c — the neighbour lists rebuilt with their history (rebuild.h). */
 #include "engine/rebuild.h"
 
+void
+hdem_pending_history_free(HdemPendingHistory *p)
+{
+  if (!p) return;
+  g_array_free(p->pair_ids, TRUE);
+  g_array_free(p->pair_hist, TRUE);
+  g_array_free(p->wall_ids, TRUE);
+  g_array_free(p->wall_hist, TRUE);
+  g_free(p);
+}
+
 /* The contact history of an imported state (sim->build.pending_history) into the
  * entries of the lists just built: pairs found by their balls' ids (the
  * fields that flip negated when the new list orders the pair the other way),

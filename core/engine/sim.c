@@ -9,7 +9,6 @@
 #include "plugin/crash.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <string.h>
 
 static void
@@ -93,17 +92,6 @@ hdem_sim_new(HdemNode *config, const char *config_path, const HdemRegistry *regi
 }
 
 void
-hdem_pending_history_free(HdemPendingHistory *p)
-{
-  if (!p) return;
-  g_array_free(p->pair_ids, TRUE);
-  g_array_free(p->pair_hist, TRUE);
-  g_array_free(p->wall_ids, TRUE);
-  g_array_free(p->wall_hist, TRUE);
-  g_free(p);
-}
-
-void
 hdem_sim_free(HdemSim *sim)
 {
   if (!sim) return;
@@ -158,63 +146,6 @@ hdem_sim_free(HdemSim *sim)
   g_free(sim->config_path);
   hdem_node_free(sim->config);
   g_free(sim);
-}
-
-void
-hdem_sim_warn(HdemSim *sim, const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  char *msg = g_strdup_vprintf(fmt, ap);
-  va_end(ap);
-  for (guint i = 0; i < sim->measures.warnings->len; i++)
-    if (strcmp(g_ptr_array_index(sim->measures.warnings, i), msg) == 0) {
-      g_free(msg);
-      return;
-    }
-  g_ptr_array_add(sim->measures.warnings, msg);
-}
-
-GError *
-hdem_sim_take_error(HdemSim *sim, const char *what)
-{
-  GError *e = sim->run.error;
-  sim->run.error = NULL;
-  if (!e) e = g_error_new(HDEM_CONFIG_ERROR, HDEM_CONFIG_ERROR_INVALID, "%s failed", what);
-  return e;
-}
-
-void
-hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  char *prefix = g_strdup_vprintf(fmt, ap);
-  va_end(ap);
-  const char *mark = strstr(src->message, ": error: ");
-  gboolean located = FALSE;
-  if (mark) { /* FILE:LINE:COL before the mark? */
-    const char *p = mark;
-    int colons = 0;
-    while (p > src->message && colons < 2) {
-      p--;
-      if (*p == ':')
-        colons++;
-      else if (!g_ascii_isdigit(*p))
-        break;
-    }
-    located = colons == 2 && *p == ':';
-  }
-  if (located) {
-    gsize head = (gsize)(mark - src->message) + strlen(": error: ");
-    char *msg = g_strdup_printf("%.*s%s%s", (int)head, src->message, prefix, src->message + head);
-    g_free(src->message);
-    src->message = msg;
-    g_propagate_error(dest, src);
-  } else {
-    g_propagate_prefixed_error(dest, src, "%s", prefix);
-  }
-  g_free(prefix);
 }
 
 /* ---------------- materials and time step ---------------- */
@@ -277,18 +208,6 @@ clump_members_follow(HdemSim *sim, gint64 c, gboolean positions)
   }
 }
 
-#define BALL_BLOCK 4096 /* balls per block of a deterministic parallel sum */
-
-const gint64 *
-hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n)
-{
-  const GArray *b = sim->work.chunks_pairs;
-  *n = 0;
-  if (b->len < 3 || g_array_index(b, gint64, b->len - 1) != sim->balls.n) return NULL;
-  *n = (gint64)b->len - 1;
-  return (const gint64 *)b->data;
-}
-
 typedef struct {
   HdemSim *sim;
   double h; /* half step (s) */
@@ -349,9 +268,9 @@ kick(HdemSim *sim, double h)
   KickCtx ctx = {sim, h};
   gint64 nr;
   const gint64 *ranges = hdem_sim_ball_ranges(sim, &nr);
-  double work = ranges
-                    ? hdem_range_sum(ranges, nr, sim->run.threads, kick_block, &ctx)
-                    : hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, kick_block, &ctx);
+  double work =
+      ranges ? hdem_range_sum(ranges, nr, sim->run.threads, kick_block, &ctx)
+             : hdem_block_sum(sim->balls.n, HDEM_BALL_BLOCK, sim->run.threads, kick_block, &ctx);
   double alpha = sim->solver.damping, poison = 0.0;
   HdemClumps *C = &sim->clumps;
   for (gint64 c = 0; c < C->n; c++) {
@@ -638,24 +557,6 @@ hdem_sim_set_radius(HdemSim *sim, gint64 i, double radius)
   hdem_balls_set_mass(B, i, B->mass[i] * s * s * s, radius);
 }
 
-gint64
-hdem_sim_ball_total(const HdemSim *sim)
-{
-  return sim->domain ? hdem_domain_ball_total(sim->domain) : sim->balls.n;
-}
-
-gint64
-hdem_sim_store_len(const HdemSim *sim)
-{
-  return sim->domain ? MAX(sim->balls.n, hdem_domain_store_len(sim->domain)) : sim->balls.n;
-}
-
-gint64
-hdem_sim_ball_index(const HdemSim *sim, gint64 id)
-{
-  return hdem_balls_index(&sim->balls, id);
-}
-
 void
 hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes)
 {
@@ -669,68 +570,4 @@ hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes)
   gsize per_entry = 4 + 4 + 1 + 8 * P->n_hist + 9 * 8;
   *list_bytes = (gint64)(per_entry * (gsize)(P->cap + W->cap) + 8 * (gsize)P->cap +
                          16 * (gsize)(P->n_rows + 1) + 8 * (gsize)(W->n_rows + 1));
-}
-
-/* ---------------- energies ---------------- */
-
-static double
-kinetic_block(void *data, long lo, long hi)
-{
-  const HdemBalls *B = data;
-  double e = 0.0;
-  for (gint64 i = lo; i < hi; i++) {
-    if (B->clump[i] >= 0) continue; /* counted with its clump */
-    const double *v = B->v[i], *w = B->w[i];
-    e += B->mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
-         B->inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  }
-  return e;
-}
-
-double
-hdem_sim_kinetic_energy(const HdemSim *sim)
-{
-  const HdemClumps *C = &sim->clumps;
-  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, kinetic_block,
-                            (void *)&sim->balls);
-  for (gint64 c = 0; c < C->n; c++) {
-    if (C->released[c]) continue;
-    const double *v = C->v[c], *w = C->w[c], *L = C->L[c];
-    e += C->mass[c] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + w[0] * L[0] + w[1] * L[1] +
-         w[2] * L[2];
-  }
-  if (sim->domain) hdem_mpi_reduce(&e, 1, HDEM_MPI_SUM);
-  return 0.5 * e;
-}
-
-typedef struct {
-  const HdemBalls *B;
-  const double *g; /* gravity (m/s^2) */
-} PotentialCtx;
-
-static double
-potential_block(void *data, long lo, long hi)
-{
-  const PotentialCtx *c = data;
-  const HdemBalls *B = c->B;
-  const double *g = c->g;
-  double e = 0.0;
-  for (gint64 i = lo; i < hi; i++)
-    if (B->clump[i] < 0)
-      e -= B->mass[i] * (g[0] * B->x[i][0] + g[1] * B->x[i][1] + g[2] * B->x[i][2]);
-  return e;
-}
-
-double
-hdem_sim_potential_energy(const HdemSim *sim)
-{
-  const HdemClumps *C = &sim->clumps;
-  const double *g = sim->solver.gravity;
-  PotentialCtx ctx = {&sim->balls, g};
-  double e = hdem_block_sum(sim->balls.n, BALL_BLOCK, sim->run.threads, potential_block, &ctx);
-  for (gint64 c = 0; c < C->n; c++)
-    if (!C->released[c])
-      e -= C->mass[c] * (g[0] * C->x[c][0] + g[1] * C->x[c][1] + g[2] * C->x[c][2]);
-  if (sim->domain) hdem_mpi_reduce(&e, 1, HDEM_MPI_SUM);
-  return e;
 }

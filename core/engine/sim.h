@@ -15,6 +15,7 @@
 #include "engine/energy.h"
 #include "engine/escape.h"
 #include "engine/factory.h"
+#include "engine/messages.h"
 #include "engine/models.h"
 #include "engine/neighbor.h"
 #include "engine/outflow.h"
@@ -25,6 +26,9 @@
 G_BEGIN_DECLS
 
 #define HDEM_BATCH 256 /* contacts per model call */
+#define HDEM_BALL_BLOCK                                                                            \
+  4096 /* balls per block of a deterministic parallel sum over the balls                           \
+          (the kicks, the energies) */
 
 /* What the contact loops read of a ball, packed in two records rebuilt
  * from the ball store before every force evaluation: the test of whether a
@@ -178,7 +182,7 @@ typedef struct HdemPendingHistory {
   GArray *wall_hist;    /* double */
   gint64 installed;     /* entries found in the lists (set by the build) */
 } HdemPendingHistory;
-void hdem_pending_history_free(HdemPendingHistory *p); /* NULL-safe */
+void hdem_pending_history_free(HdemPendingHistory *p); /* NULL-safe (rebuild.c) */
 
 /* Wall-clock seconds of the steps, by phase (summary.json phase_times_s). */
 typedef struct {
@@ -227,7 +231,7 @@ typedef struct {
 /* What the run measures and reports. Owners: engine/quantities.c
  * registers the quantities; the sampler of run/run.c records the histories
  * and sets want_energy; machines (host->result, run/host.c) add the results;
- * hdem_sim_warn (engine/sim.c) keeps the warnings. summary.c and the
+ * hdem_sim_warn (engine/messages.c) keeps the warnings. summary.c and the
  * results file write them out. */
 typedef struct {
   GPtrArray *quantities; /* HdemQuantity *: what can be sampled */
@@ -253,7 +257,7 @@ typedef struct {
 /* What the builders keep between calls. Owners: build/generate.c (growths,
  * fills), build/cluster.c and io/import.c (next_cluster), build/factory.c
  * (factories), io/import.c (pending_history, which the first neighbour
- * build of engine/forces.c installs and frees). engine/sim.c grows the
+ * build, engine/rebuild.c, installs and frees). engine/sim.c grows the
  * growths every step; summary.c writes the fills; checkpoints save them. */
 typedef struct {
   GArray *growths;      /* HdemGrowth still in progress */
@@ -350,44 +354,35 @@ gboolean hdem_sim_set_material(HdemSim *sim, int32_t material, const char *key, 
 /* Starts a growth (generate.c): the material takes the growth's friction. */
 void hdem_sim_add_growth(HdemSim *sim, HdemGrowth *growth);
 
-void hdem_sim_warn(HdemSim *sim, const char *fmt, ...) G_GNUC_PRINTF(2, 3);
-/* Takes the error a plugin set with host->error(), or makes a generic one. */
-GError *hdem_sim_take_error(HdemSim *sim, const char *what);
-
 /* Adds a ball (mass from the material's density unless init->mass > 0).
  * Returns its index or -1 with *error. */
 gint64 hdem_sim_add_ball(HdemSim *sim, const HdemBallInit *init, GError **error);
 /* Changes a ball's radius, scaling mass and inertia with the volume. */
 void hdem_sim_set_radius(HdemSim *sim, gint64 index, double radius);
-/* Index of the ball with stable id `id`, or -1. */
-gint64 hdem_sim_ball_index(const HdemSim *sim, gint64 id);
+/* Index of the ball with stable id `id`, or -1 (the ball store's index). */
+static inline gint64
+hdem_sim_ball_index(const HdemSim *sim, gint64 id)
+{
+  return hdem_balls_index(&sim->balls, id);
+}
 
 /* The balls cut as the last force evaluation cut the rows of the pair list
  * (chunks_pairs: they depend on the list alone), so that every per-ball
  * phase of a step gives each thread the balls whose contacts it evaluates;
  * NULL, with *n = 0, when there is one range or they no longer cover the
- * balls. */
+ * balls (forces.c, the owner of the chunks). */
 const gint64 *hdem_sim_ball_ranges(const HdemSim *sim, gint64 *n);
-/* Balls over all ranks (sim->balls.n on one). */
+/* Balls over all ranks (sim->balls.n on one; domain.c). */
 gint64 hdem_sim_ball_total(const HdemSim *sim);
 /* The indices bonds may refer to: the own balls and, over ranks, the
- * ghosts after them (domain.h). */
+ * ghosts after them (domain.c, domain.h). */
 gint64 hdem_sim_store_len(const HdemSim *sim);
 /* Cuts the rows of the pair list into chunks_pairs (forces.c). */
 void hdem_sim_chunk_pairs(HdemSim *sim);
 
-/* Moves `src` into `dest` with a prefix; a located message
- * ("FILE:LINE:COL: error: ...") keeps its location first and gets the
- * prefix after it. */
-void hdem_propagate_prefixed(GError **dest, GError *src, const char *fmt, ...) G_GNUC_PRINTF(3, 4);
-
 /* Bytes held by the ball store and by the neighbour lists with their
  * per-entry results (the engine's main arrays). */
 void hdem_sim_memory(const HdemSim *sim, gint64 *ball_bytes, gint64 *list_bytes);
-
-/* Energies (J). */
-double hdem_sim_kinetic_energy(const HdemSim *sim);
-double hdem_sim_potential_energy(const HdemSim *sim);
 
 /* Quantities (quantities.c). */
 void hdem_quantities_register_builtin(HdemSim *sim);
