@@ -73,23 +73,6 @@ static const char *usage_text =
     "  'hempdem run --resume OUT' continues from.\n"
     "\n";
 
-/* The end of every --help: exit status, see also, bugs (help.h). */
-const char hdem_help_footer[] =
-    "Exit status:\n"
-    "  0  success (run: every simulation completed, a calibration converged;\n"
-    "     check: the experiment is valid)\n"
-    "  1  the simulation failed (summary.json says why), a sweep member failed, or\n"
-    "     a calibration did not converge\n"
-    "  2  bad command line, experiment file, plugin or results file; nothing was\n"
-    "     run\n"
-    "  130  run: stopped by SIGINT (Ctrl-C) or --stop-at-step; checkpoint.h5 and\n"
-    "     summary.json (\"stopped\") written, 'hempdem run --resume DIR' continues\n"
-    "  143  run: stopped by SIGTERM, as for 130\n"
-    "\n"
-    "See also: docs/user-guide.md (writing an experiment), docs/config-reference.md\n"
-    "(every key, or 'hempdem describe --all'), the hempdem(1) manual page.\n"
-    "Report bugs to the hempdem issue tracker.\n";
-
 /* A command's options: its summary, -h/--help and the footer (help.h). */
 static void
 setup_command_help(GOptionContext *ctx, const char *summary, GOptionEntry *entries, gboolean *help)
