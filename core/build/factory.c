@@ -8,6 +8,7 @@
 #include "build/spheregrid.h"
 #include "build/wallspec.h"
 #include "config/schema.h"
+#include "engine/messages.h"
 #include "engine/region.h"
 #include "engine/vec3.h"
 #include "engine/wallindex.h"

@@ -9,6 +9,7 @@
 #include "config/params.h"
 #include "config/schema.h"
 #include "config/units.h"
+#include "engine/messages.h"
 
 typedef struct {
   const char *name;

@@ -12,6 +12,7 @@
 
 #include "engine/domain.h"
 #include "engine/geometry.h"
+#include "engine/messages.h"
 #include "engine/order.h"
 #include "engine/rebuild.h"
 #include "parallel/ranks.h"

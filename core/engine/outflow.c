@@ -8,6 +8,7 @@
 #include "config/params.h"
 #include "config/schema.h"
 #include "engine/domain.h"
+#include "engine/messages.h"
 #include "engine/region.h"
 #include "engine/sim.h"
 #include "engine/vec3.h"

@@ -1,6 +1,8 @@
 /* rebuild.c — the neighbour lists rebuilt with their history (rebuild.h). */
 #include "engine/rebuild.h"
 
+#include "engine/messages.h"
+
 void
 hdem_pending_history_free(HdemPendingHistory *p)
 {

@@ -4,6 +4,7 @@
 
 #include "engine/domain.h"
 #include "engine/geometry.h"
+#include "engine/messages.h"
 #include "parallel/ranks.h"
 #include "parallel/threads.h"
 #include "plugin/crash.h"

@@ -15,7 +15,6 @@
 #include "engine/energy.h"
 #include "engine/escape.h"
 #include "engine/factory.h"
-#include "engine/messages.h"
 #include "engine/models.h"
 #include "engine/neighbor.h"
 #include "engine/outflow.h"

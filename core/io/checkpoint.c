@@ -10,6 +10,7 @@
 #include <glib/gstdio.h>
 
 #include "config/config.h"
+#include "engine/messages.h"
 #include "engine/motion.h"
 #include "plugin/crash.h"
 

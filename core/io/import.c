@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "engine/messages.h"
 #include "engine/outflow.h"
 #include "io/checkpoint.h"
 

@@ -2,6 +2,7 @@
 #include "io/reduce.h"
 
 #include "config/units.h"
+#include "engine/messages.h"
 
 #include <math.h>
 #include <string.h>

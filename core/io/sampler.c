@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "config/schema.h"
+#include "engine/messages.h"
 #include "plugin/crash.h"
 
 static HdemHistory *

@@ -9,6 +9,7 @@
 #include "config/schema.h"
 #include "config/units.h"
 #include "engine/domain.h"
+#include "engine/messages.h"
 #include "io/sampler.h"
 #include "io/reduce.h"
 #include "parallel/ranks.h"

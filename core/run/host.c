@@ -16,6 +16,7 @@
 #include "build/wallspec.h"
 #include "config/units.h"
 #include "engine/domain.h"
+#include "engine/messages.h"
 #include "engine/region.h"
 #include "io/checkpoint.h"
 #include "io/import.h"

@@ -12,6 +12,7 @@
 
 #include "build/factory.h"
 #include "engine/domain.h"
+#include "engine/messages.h"
 #include "io/checkpoint.h"
 #include "io/json.h"
 #include "io/sampler.h"
