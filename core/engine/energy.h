@@ -28,10 +28,11 @@ typedef struct {
                                  particle factories inserted so far */
 } HdemEnergyLedger;
 
-/* Kinetic energy (J) of the balls and clumps, translation and rotation: a
- * clump's members count through their clump (released clumps through their
- * balls). Summed in blocks of HDEM_BALL_BLOCK balls, so the value does not
- * depend on the threads; over MPI ranks the sum over all ranks. */
+/* Kinetic energy (J), translation and rotation, of the balls that are not
+ * members of a clump and of the clumps not released (a member ball counts
+ * through its clump). Summed in blocks of HDEM_BALL_BLOCK balls, so the
+ * value does not depend on the threads; over MPI ranks the sum over all
+ * ranks. */
 double hdem_sim_kinetic_energy(const HdemSim *sim);
 /* Potential energy (J) in gravity, -m g . x over the balls and clumps (zero
  * at the origin), summed as the kinetic energy. */

@@ -25,9 +25,8 @@
 G_BEGIN_DECLS
 
 #define HDEM_BATCH 256 /* contacts per model call */
-#define HDEM_BALL_BLOCK                                                                            \
-  4096 /* balls per block of a deterministic parallel sum over the balls                           \
-          (the kicks, the energies) */
+/* balls per block of a deterministic parallel sum over the balls (the kicks, the energies) */
+#define HDEM_BALL_BLOCK 4096
 
 /* What the contact loops read of a ball, packed in two records rebuilt
  * from the ball store before every force evaluation: the test of whether a
