@@ -711,6 +711,10 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
  * entries whatever the number of threads, and the totals are bit-identical. */
 #define CHUNK      2048
 #define WALL_CHUNK 512 /* wall lists are short: smaller chunks, so that they split too */
+/* Weight of a touching pair against an untouched entry of the pair list in
+ * its chunk's work (the profile of the 10k Hertz bed: the test of an entry
+ * against the geometry, model and scatter of a touching pair) */
+#define TOUCH_WEIGHT 3
 
 /* Entries per chunk of the pair list: CHUNK, larger for long lists so that
  * fewer partners lie in another chunk (their share goes through a slot and
@@ -720,6 +724,20 @@ static gint64
 pair_chunk(const HdemPairList *L)
 {
   return CLAMP(L->n / 64, CHUNK, 8 * CHUNK);
+}
+
+/* The size that cuts n entries into chunks of about `size` whose number is a
+ * multiple of 4, so that 2 or 4 threads, each taking a contiguous run of
+ * chunks, get equal shares: 17 chunks of 2,048 had given one of 2 threads
+ * 9 chunks and the other 8 less a part (10k Hertz bed, 1.14x the work). A
+ * function of the list alone, as the chunks must be. */
+static gint64
+balanced_size(gint64 n, gint64 size)
+{
+  gint64 count = (n + size - 1) / size;
+  if (count <= 1) return size;
+  count = (count + 3) / 4 * 4;
+  return MAX(1, (n + count - 1) / count);
 }
 
 typedef void (*PhaseFn)(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums,
@@ -746,25 +764,36 @@ sums_merge(ForceSums *total, const ForceSums *part)
 }
 
 /* Splits a list into chunks of whole rows of about `size` entries each:
- * bounds[c] .. bounds[c+1] are the rows of chunk c. */
+ * bounds[c] .. bounds[c+1] are the rows of chunk c. An entry weighs 1 and,
+ * when `touch_weight` > 0, that much more while its pair touches (the
+ * touching flags the list carries from the last evaluation): the touching
+ * pairs cost the geometry, the model and the scatter, and they are not
+ * spread evenly (the bottom of a bed has more of them than its surface). */
 static GArray *
-row_chunks(const HdemPairList *L, gint64 size, GArray *bounds)
+row_chunks(const HdemPairList *L, gint64 size, gint64 touch_weight, GArray *bounds)
 {
   g_array_set_size(bounds, 0);
-  gint64 r = 0;
+  gint64 r = 0, w = 0, total = L->n;
+  for (gint64 k = 0; touch_weight > 0 && k < L->n; k++) total += touch_weight * L->touching[k];
+  /* the entries' chunk count, the weights spread evenly over it */
+  gint64 count = MAX(1, (L->n + size - 1) / size), target = MAX(1, (total + count - 1) / count);
   g_array_append_val(bounds, r);
-  for (gint64 row = 1; row <= L->n_rows; row++)
-    if (row == L->n_rows || L->start[row] - L->start[r] >= size) {
+  for (gint64 row = 1; row <= L->n_rows; row++) {
+    for (gint64 k = L->start[row - 1]; touch_weight > 0 && k < L->start[row]; k++)
+      w += touch_weight * L->touching[k];
+    if (row == L->n_rows || L->start[row] - L->start[r] + w >= target) {
       g_array_append_val(bounds, row);
-      r = row;
+      r = row, w = 0;
     }
+  }
   return bounds;
 }
 
 void
 hdem_sim_chunk_pairs(HdemSim *sim)
 {
-  row_chunks(&sim->nb.pairs, pair_chunk(&sim->nb.pairs), sim->work.chunks_pairs);
+  const HdemPairList *L = &sim->nb.pairs;
+  row_chunks(L, balanced_size(L->n, pair_chunk(L)), TOUCH_WEIGHT, sim->work.chunks_pairs);
 }
 
 const gint64 *
@@ -921,7 +950,8 @@ cut_chunks(HdemSim *sim)
     sim->work.chunks_wall_builds = -1; /* a full rebuild renews the ball-wall list too */
   }
   if (sim->work.chunks_wall_builds != sim->nb.wall_builds) {
-    row_chunks(&sim->nb.walls, WALL_CHUNK, sim->work.chunks_walls);
+    row_chunks(&sim->nb.walls, balanced_size(sim->nb.walls.n, WALL_CHUNK), 0,
+               sim->work.chunks_walls);
     sim->work.chunks_wall_builds = sim->nb.wall_builds;
   }
 }
