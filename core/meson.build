@@ -20,17 +20,14 @@ core_sources = files(
   'engine/clumps.c',
   'engine/domain.c',
   'engine/escape.c',
-  'engine/forces.c',
   'engine/geometry.c',
   'engine/models.c',
   'engine/motion.c',
-  'engine/neighbor.c',
   'engine/order.c',
   'engine/outflow.c',
   'engine/quantities.c',
   'engine/rebuild.c',
   'engine/region.c',
-  'engine/sim.c',
   'engine/wallindex.c',
   'engine/walls.c',
   # build/: what machines build: particles, templates, clusters, walls
@@ -60,6 +57,13 @@ core_sources = files(
   'run/host.c',
   'run/run.c',
   'run/sweep.c',
+)
+# the engine's files with HDEM_HOT loops (hempdem-plugin.h), apart: tests/isa compiles them
+# again without the clones for the baseline hempdem (tests/test_isa.py)
+core_hot_sources = files(
+  'engine/forces.c',
+  'engine/neighbor.c',
+  'engine/sim.c',
 )
 # cli/: the commands' front ends, in the hempdem executable (meson.build)
 cli_sources = files(
@@ -96,7 +100,7 @@ else
   commit_c = configure_file(input : 'io/commit.c.in', output : 'commit.c',
     configuration : {'HEMPDEM_COMMIT' : 'unknown'})
 endif
-hempdem_core = static_library('hempdem-core', core_sources, version_h, commit_c,
+hempdem_core = static_library('hempdem-core', core_sources, core_hot_sources, version_h, commit_c,
   include_directories : [core_inc, abi_inc],
   c_args : core_c_args + registry_c_args,
   dependencies : core_deps)

@@ -1,5 +1,6 @@
 subdir('fixtures')
 subdir('plugins')
+subdir('isa') # hempdem-baseline and the baseline contact models, for test_isa.py
 
 # Every test runs its simulations on one thread unless it asks for more
 # (test-threads, the checkpoint and domain tests): meson runs as many tests at
@@ -126,6 +127,16 @@ test('mpi', python3, args : [files('test_mpi.py'), hempdem_exe, test_plugin_dir]
 # (4 ranks on 2 cores: 41 s alone, 150 s beside another test on a loaded machine)
 test('domain', python3, args : [files('test_domain.py'), hempdem_exe],
   depends : [hempdem_exe] + tree_plugins, timeout : 600, suite : 'cli')
+
+# the baseline and the dispatched instruction-set paths of the HDEM_HOT loops give the same
+# bits (docs/performance.md); skipped where HDEM_HOT makes no clones (tests/isa/meson.build)
+if isa_skip == ''
+  test('isa', python3, args : [files('test_isa.py'), hempdem_exe, isa_hempdem,
+                               meson.current_build_dir() / 'isa', isa_level],
+    depends : [hempdem_exe] + tree_plugins + isa_depends, timeout : 300, suite : 'cli')
+else
+  test('isa', python3, args : [files('test_isa.py'), '--skip', isa_skip], suite : 'cli')
+endif
 
 # the Python package python/hempdem against the built hempdem
 test('python', python3, args : [files('test_python.py'), hempdem_exe, meson.project_source_root()],
