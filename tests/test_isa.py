@@ -113,7 +113,7 @@ def first_difference(x, y):
         return f"{x!r} and {y!r}"[:400]
     bad = np.argwhere(~((x == y) | (np.isnan(x) & np.isnan(y))))
     if not len(bad):
-        return "a sign of zero"
+        return "the sign of a zero or the payload of a NaN"
     i = tuple(bad[0])
     return (f"{len(bad)} of {x.size} values, first at {i}: {x[i]!r} and {y[i]!r} "
             f"(relative {abs(x[i] - y[i]) / max(abs(x[i]), abs(y[i]), 1e-300):.3g})")
@@ -136,6 +136,21 @@ class Paths(unittest.TestCase):
         for name in MODELS:
             so = os.path.join(BASELINE_PLUGINS, name + ".so")
             self.assertEqual(clones(so), set(), so)
+
+
+    def test_every_hot_plugin_has_a_baseline_copy(self):
+        """The plugins of the tree with HDEM_HOT loops are the contact models tests/isa
+        copies (a machine with one would run its clones in both executables)."""
+        root = os.path.dirname(HERE)
+        hot = set()
+        for top in ("contact_models", "machines"):
+            for d, _, files in os.walk(os.path.join(root, top)):
+                for f in files:
+                    if f.endswith((".c", ".h")):
+                        with open(os.path.join(d, f), errors="replace") as src:
+                            if re.search(r"^\s*HDEM_HOT\b", src.read(), re.M):
+                                hot.add(os.path.relpath(d, root).split(os.sep)[1])
+        self.assertEqual(hot, set(MODELS))
 
 
 class SameBits(unittest.TestCase):
@@ -165,9 +180,10 @@ class SameBits(unittest.TestCase):
         self.assertEqual(sorted(da), sorted(db))
         differ = [f"{k}: {first_difference(da[k], db[k])}" for k in sorted(da)
                   if not same_bits(da[k], db[k])]
-        self.assertEqual(differ, [], f"{name}, {threads} thread(s): the dispatched and the "
-                         f"baseline path differ in {len(differ)} of {len(da)} datasets "
-                         f"and attributes")
+        if differ:
+            self.fail(f"{name}, {threads} thread(s): the dispatched and the baseline path differ "
+                      f"in {len(differ)} of {len(da)} datasets and attributes:\n  " +
+                      "\n  ".join(differ[:12]))
         with open(os.path.join(a, "summary.json")) as f:
             sa = json.load(f)
         with open(os.path.join(b, "summary.json")) as f:

@@ -47,5 +47,5 @@ if isa_clones
   isa_depends = [isa_hempdem, isa_level] + isa_plugins
 else
   isa_skip = 'HDEM_HOT makes no clones in this build (not GCC on x86-64 ELF, -march=native ' + \
-             'with AVX-512, a sanitizer build or -DHDEM_NO_CLONES): there is one path only'
+             'with AVX-512, ASan or -DHDEM_NO_CLONES): there is one instruction-set path only'
 endif
