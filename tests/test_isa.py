@@ -15,7 +15,9 @@ x86-64-v3 at least (tests/isa/isa-level asks GCC's CPU detection, which the clon
 resolver uses; else both runs take the baseline code and the test is skipped); the
 symbols of hempdem and of the tree's contact models include clones for x86-64-v3 and v4,
 those of hempdem-baseline and of the baseline plugins none (a file with HDEM_HOT missing
-from core_hot_sources in core/meson.build would leave clones in hempdem-baseline); and the
+from core_hot_sources in core/meson.build would leave clones in hempdem-baseline); every
+plugin with HDEM_HOT has a baseline copy; each copied file is compiled with the tree's
+code-generation flags (compile_commands.json) and -DHDEM_NO_CLONES, nothing else; and the
 dynamic loader's log (LD_DEBUG=files) of every baseline run shows the baseline plugins
 opened and none of the tree's contact models, that of every hempdem run the tree's.
 
@@ -29,6 +31,7 @@ Usage: test_isa.py HEMPDEM HEMPDEM_BASELINE BASELINE_PLUGIN_DIR ISA_LEVEL (by me
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -137,6 +140,34 @@ class Paths(unittest.TestCase):
             so = os.path.join(BASELINE_PLUGINS, name + ".so")
             self.assertEqual(clones(so), set(), so)
 
+
+    def test_baseline_compiled_like_the_tree(self):
+        """Each file of the baseline copies is compiled with the flags the tree compiles it
+        with (code generation: -f, -m, -O, -D, -U, -std, -g) and -DHDEM_NO_CLONES."""
+        build = os.path.dirname(HEMPDEM)
+        with open(os.path.join(build, "compile_commands.json")) as f:
+            commands = json.load(f)
+        isa_dir = os.path.relpath(BASELINE_PLUGINS, build) + os.sep
+
+        def flags(entry):
+            args = shlex.split(entry["command"])
+            return {a for a in args[1:] if a.startswith(("-f", "-m", "-O", "-D", "-U", "-std", "-g"))
+                    and not a.startswith("-fdiagnostics")}
+
+        by_file = {}
+        for e in commands:
+            path = os.path.realpath(os.path.join(e["directory"], e["file"]))
+            baseline = e["output"].startswith(isa_dir) if "output" in e else isa_dir in e["command"]
+            by_file.setdefault(path, {}).setdefault(baseline, []).append(flags(e))
+        copied = {p: v for p, v in by_file.items() if True in v and not p.endswith("commit.c")
+                  and not p.endswith("isa-level.c")}
+        self.assertEqual(sorted(os.path.basename(p) for p in copied),
+                         sorted(["forces.c", "neighbor.c", "sim.c"] + [m + ".c" for m in MODELS]))
+        for path, v in copied.items():
+            self.assertEqual(len(v.get(False, [])), 1, f"{path}: not one tree compile")
+            tree, base = v[False][0], v[True][0]
+            self.assertEqual(base - tree, {"-DHDEM_NO_CLONES"}, path)
+            self.assertEqual(tree - base, set(), path)
 
     def test_every_hot_plugin_has_a_baseline_copy(self):
         """The plugins of the tree with HDEM_HOT loops are the contact models tests/isa

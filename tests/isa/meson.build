@@ -1,8 +1,8 @@
 # The baseline instruction-set path, for tests/test_isa.py: hempdem-baseline is hempdem
 # with the files of HDEM_HOT loops (core_hot_sources) compiled again with -DHDEM_NO_CLONES
 # (every other object is the tree's own, unchanged), and this folder holds baseline copies
-# of the contact models (each a plugin with HDEM_HOT), which --plugin-path puts before the
-# tree's. Nothing here is installed.
+# of the contact models (each a plugin with HDEM_HOT, compiled with its contact_model_args),
+# which --plugin-path puts before the tree's. Nothing here is installed.
 #
 # Only where HDEM_HOT is active: the header's own condition, evaluated with the flags of
 # this build (GCC on x86-64 ELF, not -march=native on an AVX-512 CPU, not ASan).
@@ -31,17 +31,21 @@ isa_skip = ''
 isa_depends = []
 if isa_clones
   baseline_args = ['-DHDEM_NO_CLONES']
-  isa_hempdem = executable('hempdem-baseline', core_hot_sources, commit_c, version_h,
-    objects : [hempdem_core.extract_objects(core_sources),
-               hempdem_exe.extract_all_objects(recursive : false)],
+  # a static library as the core is (the same flags, -fPIC included; tests/test_isa.py
+  # compares the compile commands)
+  isa_core = static_library('hempdem-core-baseline', core_hot_sources, commit_c, version_h,
+    objects : hempdem_core.extract_objects(core_sources),
     include_directories : [core_inc, abi_inc],
     c_args : core_c_args + registry_c_args + baseline_args,
-    dependencies : core_deps + [cairo], implicit_include_directories : false, install : false)
+    dependencies : core_deps, install : false)
+  isa_hempdem = executable('hempdem-baseline', objects : hempdem_exe.extract_all_objects(
+      recursive : false), link_with : isa_core, dependencies : core_deps + [cairo],
+    install : false)
   isa_plugins = []
   foreach name : contact_model_names
     src = files('..' / '..' / 'contact_models' / name / name + '.c')
     isa_plugins += shared_module(name, src, kwargs : plugin_kwargs + {'install' : false},
-      c_args : baseline_args, dependencies : m)
+      c_args : contact_model_args.get(name, []) + baseline_args, dependencies : m)
   endforeach
   isa_level = executable('isa-level', 'isa-level.c', install : false)
   isa_depends = [isa_hempdem, isa_level] + isa_plugins
