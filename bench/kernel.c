@@ -25,6 +25,15 @@
 
 #define POOL (64 * 1024) /* prepared contacts */
 
+/* two touching balls, so that the model is created and prepared */
+#define TWO_BALLS                                                                                  \
+  "machine:\n"                                                                                     \
+  "  plugin: scene\n"                                                                              \
+  "  params:\n"                                                                                    \
+  "    balls:\n"                                                                                   \
+  "      - {position: [0, 0, 0], radius: 1 mm, material: grain}\n"                                 \
+  "      - {position: [0, 0, 1.99 mm], radius: 1 mm, material: grain}\n"
+
 static const char *const configs[] = {
     /* hertz */
     "hempdem: 1\n"
@@ -33,13 +42,7 @@ static const char *const configs[] = {
     "          restitution: 0.5, friction: 0.5}\n"
     "contacts:\n"
     "  - {between: [grain, grain], model: hertz_mindlin}\n"
-    "solver: {timestep: 1e-5 s, max_steps: 1}\n"
-    "machine:\n"
-    "  plugin: scene\n"
-    "  params:\n"
-    "    balls:\n"
-    "      - {position: [0, 0, 0], radius: 1 mm, material: grain}\n"
-    "      - {position: [0, 0, 1.99 mm], radius: 1 mm, material: grain}\n",
+    "solver: {timestep: 1e-5 s, max_steps: 1}\n" TWO_BALLS,
     /* hooke */
     "hempdem: 1\n"
     "materials:\n"
@@ -47,13 +50,7 @@ static const char *const configs[] = {
     "contacts:\n"
     "  - {between: [grain, grain], model: linear,\n"
     "     params: {kn: 5e4 N/m, ks: 5e4 N/m, damping_normal: 0.2155}}\n"
-    "solver: {timestep: 2e-6 s, max_steps: 1}\n"
-    "machine:\n"
-    "  plugin: scene\n"
-    "  params:\n"
-    "    balls:\n"
-    "      - {position: [0, 0, 0], radius: 1 mm, material: grain}\n"
-    "      - {position: [0, 0, 1.99 mm], radius: 1 mm, material: grain}\n",
+    "solver: {timestep: 2e-6 s, max_steps: 1}\n" TWO_BALLS,
 };
 
 int
