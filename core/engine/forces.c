@@ -289,6 +289,12 @@ note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
   note_ratio(sim, sums, overlap / rmin);
 }
 
+/* The packed records as flat arrays of doubles, for loops the compiler
+ * vectorises with gathers: HOT_POS per ball (x, y, z, r), HOT per ball
+ * (v[3], m, w[3], material and clump). */
+enum { HOT_POS = sizeof(HdemHotPos) / sizeof(double), HOT = sizeof(HdemHot) / sizeof(double) };
+G_STATIC_ASSERT(sizeof(HdemHotPos) == 4 * sizeof(double) && sizeof(HdemHot) == 8 * sizeof(double));
+
 /* Refreshes the packed records of balls lo .. hi-1. The mass a model sees:
  * a clump member moves with its clump; a ball with prescribed velocity is
  * infinitely heavy. */
@@ -316,6 +322,10 @@ static void
 pack_balls(HdemSim *sim)
 {
   HdemBalls *B = &sim->balls;
+  /* pair_geometry's int indices into the flat records; 2.7e8 balls need some 240 GB */
+  if (G_UNLIKELY(B->n > G_MAXINT32 / HOT))
+    g_error("hempdem: %" G_GINT64_FORMAT " balls: the force phase indexes at most %d", (gint64)B->n,
+            G_MAXINT32 / HOT);
   if (B->n > sim->work.hot_cap) {
     sim->work.hot_cap = MAX(B->n, 2 * sim->work.hot_cap);
     g_aligned_free(sim->work.hot_pos);
@@ -407,20 +417,14 @@ init_rows(HdemSim *sim, gint64 r0, gint64 r1)
 /* Entries per sweep of the first pass of pairs_phase. */
 enum { SWEEP = 256 };
 
-/* The packed records as flat arrays of doubles, for loops the compiler
- * vectorises with gathers: HOT_POS per ball (x, y, z, r), HOT per ball
- * (v[3], m, w[3], material and clump). */
-enum { HOT_POS = sizeof(HdemHotPos) / sizeof(double), HOT = sizeof(HdemHot) / sizeof(double) };
-G_STATIC_ASSERT(sizeof(HdemHotPos) == 4 * sizeof(double) && sizeof(HdemHot) == 8 * sizeof(double));
-
 /* The geometry of n touching pairs (balls ti[c], tj[c]) into a model's batch
  * from slot `at` on, and their overlap / smaller radius into ratio[]: one
  * loop without branches over the flat records, which the compiler
  * vectorises (gathers, and the square roots and divisions four or eight at
  * a time instead of one long dependency chain per pair). The expressions
  * are pair_kinematics's, operation for operation, so the values are the
- * same bits. Ball indices are int32 as in the lists (4 i fits for fewer
- * than 5e8 balls). */
+ * same bits. Ball indices are int32 as in the lists, and HOT i fits in an
+ * int (pack_balls refuses more than G_MAXINT32 / HOT balls). */
 HDEM_HOT static void __attribute__((noinline))
 pair_geometry(const double *restrict P, const double *restrict H, const int32_t *restrict ti,
               const int32_t *restrict tj, gsize n, double *restrict nx, double *restrict ny,
