@@ -715,9 +715,9 @@ bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const 
  * entries whatever the number of threads, and the totals are bit-identical. */
 #define CHUNK      2048
 #define WALL_CHUNK 512 /* wall lists are short: smaller chunks, so that they split too */
-/* Weight of a touching pair against an untouched entry of the pair list in
- * its chunk's work (the profile of the 10k Hertz bed: the test of an entry
- * against the geometry, model and scatter of a touching pair) */
+/* Extra weight of a touching pair against an untouched entry of the pair
+ * list in its chunk's work (the profile of the 10k Hertz bed: the test of an
+ * entry against the geometry, model and scatter of a touching pair) */
 #define TOUCH_WEIGHT 3
 
 /* Entries per chunk of the pair list: CHUNK, larger for long lists so that
@@ -768,28 +768,40 @@ sums_merge(ForceSums *total, const ForceSums *part)
 }
 
 /* Splits a list into chunks of whole rows of about `size` entries each:
- * bounds[c] .. bounds[c+1] are the rows of chunk c. An entry weighs 1 and,
- * when `touch_weight` > 0, that much more while its pair touches (the
- * touching flags the list carries from the last evaluation): the touching
- * pairs cost the geometry, the model and the scatter, and they are not
- * spread evenly (the bottom of a bed has more of them than its surface). */
+ * bounds[c] .. bounds[c+1] are the rows of chunk c. With x0 and r0 (the
+ * balls' positions and radii at the last full rebuild), an entry whose
+ * balls touched then weighs TOUCH_WEIGHT more: the touching pairs cost the
+ * geometry, the model and the scatter, and they are not spread evenly (the
+ * bottom of a bed has more of them than its surface). Positions at the
+ * build, not the touching flags of the last evaluation, so that a resumed
+ * run, which cuts the chunks again from the checkpoint's x0 and r0, gets
+ * the chunks, and so the sums, of the run it continues. */
 static GArray *
-row_chunks(const HdemPairList *L, gint64 size, gint64 touch_weight, GArray *bounds)
+row_chunks(const HdemPairList *L, gint64 size, const double (*x0)[3], const double *r0,
+           GArray *bounds)
 {
   g_array_set_size(bounds, 0);
+  uint8_t *heavy = x0 ? g_new(uint8_t, MAX(L->n, 1)) : NULL;
   gint64 r = 0, w = 0, total = L->n;
-  for (gint64 k = 0; touch_weight > 0 && k < L->n; k++) total += touch_weight * L->touching[k];
+  for (gint64 k = 0; heavy && k < L->n; k++) {
+    gint64 i = L->i[k], j = L->j[k];
+    double dx = x0[j][0] - x0[i][0], dy = x0[j][1] - x0[i][1], dz = x0[j][2] - x0[i][2];
+    double rs = r0[i] + r0[j];
+    heavy[k] = dx * dx + dy * dy + dz * dz < rs * rs;
+    total += TOUCH_WEIGHT * heavy[k];
+  }
   /* the entries' chunk count, the weights spread evenly over it */
   gint64 count = MAX(1, (L->n + size - 1) / size), target = MAX(1, (total + count - 1) / count);
   g_array_append_val(bounds, r);
   for (gint64 row = 1; row <= L->n_rows; row++) {
-    for (gint64 k = L->start[row - 1]; touch_weight > 0 && k < L->start[row]; k++)
-      w += touch_weight * L->touching[k];
+    for (gint64 k = L->start[row - 1]; heavy && k < L->start[row]; k++)
+      w += TOUCH_WEIGHT * heavy[k];
     if (row == L->n_rows || L->start[row] - L->start[r] + w >= target) {
       g_array_append_val(bounds, row);
       r = row, w = 0;
     }
   }
+  g_free(heavy);
   return bounds;
 }
 
@@ -797,7 +809,8 @@ void
 hdem_sim_chunk_pairs(HdemSim *sim)
 {
   const HdemPairList *L = &sim->nb.pairs;
-  row_chunks(L, balanced_size(L->n, pair_chunk(L)), TOUCH_WEIGHT, sim->work.chunks_pairs);
+  row_chunks(L, balanced_size(L->n, pair_chunk(L)), (const double(*)[3])sim->nb.x0, sim->nb.r0,
+             sim->work.chunks_pairs);
 }
 
 const gint64 *
@@ -954,7 +967,7 @@ cut_chunks(HdemSim *sim)
     sim->work.chunks_wall_builds = -1; /* a full rebuild renews the ball-wall list too */
   }
   if (sim->work.chunks_wall_builds != sim->nb.wall_builds) {
-    row_chunks(&sim->nb.walls, balanced_size(sim->nb.walls.n, WALL_CHUNK), 0,
+    row_chunks(&sim->nb.walls, balanced_size(sim->nb.walls.n, WALL_CHUNK), NULL, NULL,
                sim->work.chunks_walls);
     sim->work.chunks_wall_builds = sim->nb.wall_builds;
   }
