@@ -274,7 +274,12 @@ class Domain(test_mpi.TmpDirCase):
             self.assertLess(h["ek"][-1], 1e-2 * h["ek"].max())
         z1, z2 = s1[-1]["position"][:, 2].mean(), s2[-1]["position"][:, 2].mean()
         self.assertLess(abs(z2 / z1 - 1), 0.01)  # measured 0.03 %
-        self.assertLess(abs(h2["contacts"][-1] / h1["contacts"][-1] - 1), 0.1)  # 4 %
+        # the contacts still rise as the pile compacts (5 % from one sample to the next at
+        # the end, 850 -> 1,400 over the last 0.06 s), so their last values part as the
+        # runs do (measured 9 % and 12 % before and after a change of the chunks): compare
+        # their means over the last 0.05 s (measured 2 % and 4 %)
+        m1, m2 = h1["contacts"][-10:].mean(), h2["contacts"][-10:].mean()
+        self.assertLess(abs(m2 / m1 - 1), 0.1)
 
     def test_shear_box_fill_on_two_ranks(self):
         """The direct shear box (a machine that moves walls by a servo on the wall loads)
