@@ -69,63 +69,86 @@ turn_into_plane(double *x, double *y, double *z, double nx, double ny, double nz
   double d = *x * nx + *y * ny + *z * nz;
   *x -= d * nx, *y -= d * ny, *z -= d * nz;
   double new2 = *x * *x + *y * *y + *z * *z;
-  if (new2 > 0.0) {
-    double r = sqrt(old2 / new2);
-    *x *= r, *y *= r, *z *= r;
+  /* selects, not a branch, so that the batch loop vectorises (x 1.0 changes no bit) */
+  double q = old2 / (new2 > 0.0 ? new2 : 1.0);
+  double r = new2 > 0.0 ? sqrt(q) : 1.0;
+  *x *= r, *y *= r, *z *= r;
+}
+
+/* One batch; `energy` is a constant where it is inlined, so each of the two
+ * loops (with and without the stored energy) is one loop of selects without
+ * branches, which GCC vectorises. */
+__attribute__((always_inline)) static inline void
+bond_batch(const BondParams *p, const HdemContactBatch *b, int energy)
+{
+  const double kn = p->kn, ks = p->ks, beta = p->beta, lambda = p->lambda;
+  const double sigma_c = p->sigma_c, tau_c = p->tau_c, dt = b->dt;
+  const double *restrict bnx = b->nx, *restrict bny = b->ny, *restrict bnz = b->nz;
+  const double *restrict bvx = b->vx, *restrict bvy = b->vy, *restrict bvz = b->vz;
+  const double *restrict bwx = b->wx, *restrict bwy = b->wy, *restrict bwz = b->wz;
+  const double *restrict bri = b->ri, *restrict brj = b->rj;
+  double *restrict hfn = b->history[H_FN], *restrict hsx = b->history[H_FSX],
+                   *restrict hsy = b->history[H_FSY], *restrict hsz = b->history[H_FSZ];
+  double *restrict hmn = b->history[H_MN], *restrict hmx = b->history[H_MSX],
+                   *restrict hmy = b->history[H_MSY], *restrict hmz = b->history[H_MSZ];
+  double *restrict hsig = b->history[H_SIGMA], *restrict htau = b->history[H_TAU];
+  double *restrict fx = b->fx, *restrict fy = b->fy, *restrict fz = b->fz;
+  double *restrict mix = b->mix, *restrict miy = b->miy, *restrict miz = b->miz;
+  double *restrict mjx = b->mjx, *restrict mjy = b->mjy, *restrict mjz = b->mjz;
+  double *restrict diss = b->dissipation, *restrict en = b->energy;
+  int32_t *restrict status = b->status;
+  const size_t n = b->n;
+#pragma GCC ivdep
+  for (size_t c = 0; c < n; c++) {
+    double nx = bnx[c], ny = bny[c], nz = bnz[c];
+    double rb = lambda * (bri[c] < brj[c] ? bri[c] : brj[c]); /* fmin branches (NaNs) */
+    double A = HDEM_PI * rb * rb, I = 0.25 * HDEM_PI * rb * rb * rb * rb, J = 2.0 * I;
+    double vn = bvx[c] * nx + bvy[c] * ny + bvz[c] * nz;
+    double tx = bvx[c] - vn * nx, ty = bvy[c] - vn * ny, tz = bvz[c] - vn * nz;
+    double wn = bwx[c] * nx + bwy[c] * ny + bwz[c] * nz;
+    double bx = bwx[c] - wn * nx, by = bwy[c] - wn * ny, bz = bwz[c] - wn * nz;
+
+    double fn = hfn[c] - kn * A * vn * dt; /* > 0: tension, pulls i towards j */
+    double sx = hsx[c], sy = hsy[c], sz = hsz[c];
+    turn_into_plane(&sx, &sy, &sz, nx, ny, nz);
+    sx -= ks * A * tx * dt, sy -= ks * A * ty * dt, sz -= ks * A * tz * dt;
+    double mn = hmn[c] - ks * J * wn * dt;
+    double mx = hmx[c], my = hmy[c], mz = hmz[c];
+    turn_into_plane(&mx, &my, &mz, nx, ny, nz);
+    mx -= kn * I * bx * dt, my -= kn * I * by * dt, mz -= kn * I * bz * dt;
+
+    double fs = sqrt(sx * sx + sy * sy + sz * sz), ms = sqrt(mx * mx + my * my + mz * mz);
+    double sigma = fn / A + beta * ms * rb / I;
+    double tau = fs / A + beta * fabs(mn) * rb / J;
+    hfn[c] = fn, hsx[c] = sx, hsy[c] = sy, hsz[c] = sz;
+    hmn[c] = mn, hmx[c] = mx, hmy[c] = my, hmz[c] = mz;
+    hsig[c] = sigma, htau[c] = tau;
+    double stored = 0.5 * (fn * fn / (kn * A) + fs * fs / (ks * A) + mn * mn / (ks * J) +
+                           ms * ms / (kn * I)); /* J */
+    /* broken (status > 0): no force from now on; the history keeps the state at
+     * failure, and the energy it held is released (the host books it as
+     * energy.bond_broken) */
+    int32_t mode = sigma >= sigma_c ? 1 : tau >= tau_c ? 2 : 0;
+    int broken = mode != 0;
+    status[c] = mode;
+    diss[c] = broken ? stored : 0.0;
+    double Mx = mn * nx + mx, My = mn * ny + my, Mz = mn * nz + mz;
+    fx[c] = broken ? 0.0 : fn * nx + sx;
+    fy[c] = broken ? 0.0 : fn * ny + sy;
+    fz[c] = broken ? 0.0 : fn * nz + sz;
+    mix[c] = broken ? 0.0 : Mx, miy[c] = broken ? 0.0 : My, miz[c] = broken ? 0.0 : Mz;
+    mjx[c] = broken ? 0.0 : -Mx, mjy[c] = broken ? 0.0 : -My, mjz[c] = broken ? 0.0 : -Mz;
+    if (energy) en[c] = broken ? 0.0 : stored;
   }
 }
 
 HDEM_HOT static void
 bond_compute(void *data, const HdemContactBatch *b)
 {
-  const BondParams *p = data;
-  double *const *h = b->history;
-  for (size_t c = 0; c < b->n; c++) {
-    double nx = b->nx[c], ny = b->ny[c], nz = b->nz[c], dt = b->dt;
-    double rb = p->lambda * fmin(b->ri[c], b->rj[c]);
-    double A = HDEM_PI * rb * rb, I = 0.25 * HDEM_PI * rb * rb * rb * rb, J = 2.0 * I;
-    double vn = b->vx[c] * nx + b->vy[c] * ny + b->vz[c] * nz;
-    double tx = b->vx[c] - vn * nx, ty = b->vy[c] - vn * ny, tz = b->vz[c] - vn * nz;
-    double wn = b->wx[c] * nx + b->wy[c] * ny + b->wz[c] * nz;
-    double bx = b->wx[c] - wn * nx, by = b->wy[c] - wn * ny, bz = b->wz[c] - wn * nz;
-
-    double fn = h[H_FN][c] - p->kn * A * vn * dt; /* > 0: tension, pulls i towards j */
-    double sx = h[H_FSX][c], sy = h[H_FSY][c], sz = h[H_FSZ][c];
-    turn_into_plane(&sx, &sy, &sz, nx, ny, nz);
-    sx -= p->ks * A * tx * dt, sy -= p->ks * A * ty * dt, sz -= p->ks * A * tz * dt;
-    double mn = h[H_MN][c] - p->ks * J * wn * dt;
-    double mx = h[H_MSX][c], my = h[H_MSY][c], mz = h[H_MSZ][c];
-    turn_into_plane(&mx, &my, &mz, nx, ny, nz);
-    mx -= p->kn * I * bx * dt, my -= p->kn * I * by * dt, mz -= p->kn * I * bz * dt;
-
-    double fs = sqrt(sx * sx + sy * sy + sz * sz), ms = sqrt(mx * mx + my * my + mz * mz);
-    double sigma = fn / A + p->beta * ms * rb / I;
-    double tau = fs / A + p->beta * fabs(mn) * rb / J;
-    h[H_FN][c] = fn, h[H_FSX][c] = sx, h[H_FSY][c] = sy, h[H_FSZ][c] = sz;
-    h[H_MN][c] = mn, h[H_MSX][c] = mx, h[H_MSY][c] = my, h[H_MSZ][c] = mz;
-    h[H_SIGMA][c] = sigma, h[H_TAU][c] = tau;
-    double stored = 0.5 * (fn * fn / (p->kn * A) + fs * fs / (p->ks * A) + mn * mn / (p->ks * J) +
-                           ms * ms / (p->kn * I)); /* J */
-    b->dissipation[c] = 0.0;
-    int mode = sigma >= p->sigma_c ? 1 : tau >= p->tau_c ? 2 : 0;
-    if (mode) {
-      /* broken: no force from now on; the history keeps the state at failure, and the
-       * energy it held is released (the host books it as energy.bond_broken) */
-      b->status[c] = mode;
-      b->dissipation[c] = stored;
-      b->fx[c] = b->fy[c] = b->fz[c] = 0.0;
-      b->mix[c] = b->miy[c] = b->miz[c] = b->mjx[c] = b->mjy[c] = b->mjz[c] = 0.0;
-      if (b->energy) b->energy[c] = 0.0;
-      continue;
-    }
-    b->fx[c] = fn * nx + sx;
-    b->fy[c] = fn * ny + sy;
-    b->fz[c] = fn * nz + sz;
-    double Mx = mn * nx + mx, My = mn * ny + my, Mz = mn * nz + mz;
-    b->mix[c] = Mx, b->miy[c] = My, b->miz[c] = Mz;
-    b->mjx[c] = -Mx, b->mjy[c] = -My, b->mjz[c] = -Mz;
-    if (b->energy) b->energy[c] = stored;
-  }
+  if (b->energy)
+    bond_batch(data, b, 1);
+  else
+    bond_batch(data, b, 0);
 }
 
 static void
