@@ -312,6 +312,31 @@ tmp_path(const char *dir, const char *name)
   return g_build_filename(dir, name, NULL);
 }
 
+/* A fresh temporary directory for one test and the path of sq.stl in it. */
+typedef struct {
+  char *dir, *stl;
+} StlTmp;
+
+static StlTmp
+stl_tmp(void)
+{
+  GError *e = NULL;
+  StlTmp t = {g_dir_make_tmp("hempdem-stl-XXXXXX", &e), NULL};
+  g_assert_no_error(e);
+  t.stl = tmp_path(t.dir, "sq.stl");
+  return t;
+}
+
+/* Removes sq.stl and the directory, which must then be empty. */
+static void
+stl_tmp_free(StlTmp *t)
+{
+  g_remove(t->stl);
+  g_assert_cmpint(g_rmdir(t->dir), ==, 0);
+  g_free(t->stl);
+  g_free(t->dir);
+}
+
 static void
 write_ascii_stl(const char *path, const double (*f)[3][3], int n)
 {
@@ -351,9 +376,9 @@ write_binary_stl(const char *path, const double (*f)[3][3], int n)
 static void
 test_stl_ascii_binary(void)
 {
-  char *dir = g_dir_make_tmp("hempdem-stl-XXXXXX", NULL);
-  g_assert_nonnull(dir);
-  char *a = tmp_path(dir, "a.stl"), *b = tmp_path(dir, "b.stl");
+  StlTmp tmp = stl_tmp();
+  const char *a = tmp.stl;
+  char *b = tmp_path(tmp.dir, "b.stl");
   write_ascii_stl(a, SQ, 2);
   write_binary_stl(b, SQ, 2);
   HdemStlMesh ma, mb;
@@ -375,12 +400,9 @@ test_stl_ascii_binary(void)
   g_assert_cmpfloat(v[1], ==, 0.05);
   hdem_stl_mesh_clear(&ma);
   hdem_stl_mesh_clear(&mb);
-  g_remove(a);
   g_remove(b);
-  g_rmdir(dir);
-  g_free(a);
   g_free(b);
-  g_free(dir);
+  stl_tmp_free(&tmp);
 }
 
 /* A ball on the floor `floor` (a YAML wall entry) under gravity, at x, y. */
@@ -420,9 +442,8 @@ ball_on(const char *dir, const char *floor, double x, double y, double z, double
 static void
 test_stl_rest(void)
 {
-  char *dir = g_dir_make_tmp("hempdem-stl-XXXXXX", NULL);
-  g_assert_nonnull(dir);
-  char *a = tmp_path(dir, "sq.stl");
+  StlTmp tmp = stl_tmp();
+  const char *dir = tmp.dir, *a = tmp.stl;
   write_ascii_stl(a, SQ, 2);
   const double R = 1e-3, mg = ball_mass(R) * 9.81;
   const double at[2][2] = {{0.01, -0.02}, {0.013, 0.013}}; /* a face, the diagonal */
@@ -445,10 +466,7 @@ test_stl_rest(void)
     hdem_sim_free(sm);
     hdem_sim_free(sp);
   }
-  g_remove(a);
-  g_rmdir(dir);
-  g_free(a);
-  g_free(dir);
+  stl_tmp_free(&tmp);
 }
 
 /* A ball rolling without slip at 0.1 m/s across the diagonal edge of the
@@ -457,9 +475,8 @@ test_stl_rest(void)
 static void
 test_stl_roll_edge(void)
 {
-  char *dir = g_dir_make_tmp("hempdem-stl-XXXXXX", NULL);
-  g_assert_nonnull(dir);
-  char *a = tmp_path(dir, "sq.stl");
+  StlTmp tmp = stl_tmp();
+  const char *dir = tmp.dir, *a = tmp.stl;
   write_ascii_stl(a, SQ, 2);
   const double R = 1e-3, m = ball_mass(R), mg = m * 9.81, v0 = 0.1;
   const double z0 = R - mg / 5e4; /* at rest on the linear spring */
@@ -487,10 +504,7 @@ test_stl_roll_edge(void)
   g_assert_cmpfloat(zmax - zmin, <, 1e-12);
   g_assert_cmpfloat(rel(speed, v0), <, 1e-6);
   hdem_sim_free(sim);
-  g_remove(a);
-  g_rmdir(dir);
-  g_free(a);
-  g_free(dir);
+  stl_tmp_free(&tmp);
 }
 
 /* A ball rolling from rest down a 15 degree incline made of two triangles
@@ -501,9 +515,8 @@ test_stl_roll_edge(void)
 static void
 test_stl_roll_down_across_edge(void)
 {
-  char *dir = g_dir_make_tmp("hempdem-stl-XXXXXX", NULL);
-  g_assert_nonnull(dir);
-  char *a = tmp_path(dir, "sq.stl");
+  StlTmp tmp = stl_tmp();
+  const char *dir = tmp.dir, *a = tmp.stl;
   const double th = 15 * G_PI / 180, t = tan(th), R = 1e-3;
   double tilted[2][3][3];
   for (int k = 0; k < 2; k++)
@@ -540,10 +553,7 @@ test_stl_roll_down_across_edge(void)
   g_assert_cmpfloat(dw, <, 1e-9 * v / R);
   hdem_sim_free(sm);
   hdem_sim_free(sp);
-  g_remove(a);
-  g_rmdir(dir);
-  g_free(a);
-  g_free(dir);
+  stl_tmp_free(&tmp);
 }
 
 /* Degenerate facets are dropped with a warning that names the file; a
@@ -551,9 +561,8 @@ test_stl_roll_down_across_edge(void)
 static void
 test_stl_degenerate_and_motion(void)
 {
-  char *dir = g_dir_make_tmp("hempdem-stl-XXXXXX", NULL);
-  g_assert_nonnull(dir);
-  char *a = tmp_path(dir, "sq.stl");
+  StlTmp tmp = stl_tmp();
+  const char *dir = tmp.dir, *a = tmp.stl;
   double f[3][3][3];
   memcpy(f, SQ, sizeof SQ);
   const double flat[3][3] = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}}; /* collinear */
@@ -583,10 +592,7 @@ test_stl_degenerate_and_motion(void)
   g_test_message("after %.3g s the first corner is %.3g m from its prescribed place", t, err);
   g_assert_cmpfloat(err, <, 1e-12);
   hdem_sim_free(sim);
-  g_remove(a);
-  g_rmdir(dir);
-  g_free(a);
-  g_free(dir);
+  stl_tmp_free(&tmp);
 }
 
 /* The contacts a sphere (c, r) has with the walls after the mesh rule:

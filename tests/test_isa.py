@@ -38,8 +38,10 @@ import sys
 import tempfile
 import unittest
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_checkpoint import datasets  # noqa: E402  (every dataset and attribute of results.h5)
 
 HEMPDEM = None
 BASELINE = None
@@ -78,24 +80,6 @@ def run(exe, config, out, threads, *extra):
     if r.returncode != 0:
         raise AssertionError(f"{exe} exited {r.returncode}:\n" + "\n".join(log[-30:]))
     return {os.path.realpath(m.group(1)) for m in LOADED.finditer(r.stderr)}
-
-
-def datasets(path):
-    """{path: array} of every dataset and {path@attr: value} of every attribute of an
-    HDF5 file (the stored YAML and the file's creation time aside)."""
-    out = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                out[name] = obj[()]
-            for k, v in obj.attrs.items():
-                if k != "yaml":
-                    out[f"{name}@{k}"] = v
-        f.visititems(visit)
-        for k, v in f.attrs.items():
-            if k != "created":
-                out[f"@{k}"] = v
-    return out
 
 
 def same_bits(x, y):
