@@ -730,18 +730,16 @@ pair_chunk(const HdemPairList *L)
   return CLAMP(L->n / 64, CHUNK, 8 * CHUNK);
 }
 
-/* The size that cuts n entries into chunks of about `size` whose number is a
+/* How many chunks of about `size` entries n entries make, rounded up to a
  * multiple of 4, so that 2 or 4 threads, each taking a contiguous run of
  * chunks, get equal shares: 17 chunks of 2,048 had given one of 2 threads
  * 9 chunks and the other 8 less a part (10k Hertz bed, 1.14x the work). A
  * function of the list alone, as the chunks must be. */
 static gint64
-balanced_size(gint64 n, gint64 size)
+chunk_count(gint64 n, gint64 size)
 {
   gint64 count = (n + size - 1) / size;
-  if (count <= 1) return size;
-  count = (count + 3) / 4 * 4;
-  return MAX(1, (n + count - 1) / count);
+  return count <= 1 ? 1 : (count + 3) / 4 * 4;
 }
 
 typedef void (*PhaseFn)(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums,
@@ -767,41 +765,40 @@ sums_merge(ForceSums *total, const ForceSums *part)
   }
 }
 
-/* Splits a list into chunks of whole rows of about `size` entries each:
- * bounds[c] .. bounds[c+1] are the rows of chunk c. With x0 and r0 (the
- * balls' positions and radii at the last full rebuild), an entry whose
- * balls touched then weighs TOUCH_WEIGHT more: the touching pairs cost the
+/* Splits a list into `count` chunks of whole rows of about equal work:
+ * bounds[c] .. bounds[c+1] are the rows of chunk c. An entry weighs 1 and,
+ * with x0 and r0 (the balls' positions and radii at the last full rebuild),
+ * TOUCH_WEIGHT more if its balls touched then: the touching pairs cost the
  * geometry, the model and the scatter, and they are not spread evenly (the
  * bottom of a bed has more of them than its surface). Positions at the
  * build, not the touching flags of the last evaluation, so that a resumed
  * run, which cuts the chunks again from the checkpoint's x0 and r0, gets
  * the chunks, and so the sums, of the run it continues. */
 static GArray *
-row_chunks(const HdemPairList *L, gint64 size, const double (*x0)[3], const double *r0,
+row_chunks(const HdemPairList *L, gint64 count, const double (*x0)[3], const double *r0,
            GArray *bounds)
 {
-  g_array_set_size(bounds, 0);
-  uint8_t *heavy = x0 ? g_new(uint8_t, MAX(L->n, 1)) : NULL;
-  gint64 r = 0, w = 0, total = L->n;
-  for (gint64 k = 0; heavy && k < L->n; k++) {
-    gint64 i = L->i[k], j = L->j[k];
-    double dx = x0[j][0] - x0[i][0], dy = x0[j][1] - x0[i][1], dz = x0[j][2] - x0[i][2];
-    double rs = r0[i] + r0[j];
-    heavy[k] = dx * dx + dy * dy + dz * dz < rs * rs;
-    total += TOUCH_WEIGHT * heavy[k];
-  }
-  /* the entries' chunk count, the weights spread evenly over it */
-  gint64 count = MAX(1, (L->n + size - 1) / size), target = MAX(1, (total + count - 1) / count);
-  g_array_append_val(bounds, r);
-  for (gint64 row = 1; row <= L->n_rows; row++) {
-    for (gint64 k = L->start[row - 1]; heavy && k < L->start[row]; k++)
-      w += TOUCH_WEIGHT * heavy[k];
-    if (row == L->n_rows || L->start[row] - L->start[r] + w >= target) {
-      g_array_append_val(bounds, row);
-      r = row, w = 0;
+  gint64 *work = g_new(gint64, L->n_rows + 1); /* work[row]: of the rows before it */
+  work[0] = 0;
+  for (gint64 row = 0; row < L->n_rows; row++) {
+    gint64 w = L->start[row + 1] - L->start[row];
+    for (gint64 k = L->start[row]; x0 && k < L->start[row + 1]; k++) {
+      gint64 i = L->i[k], j = L->j[k];
+      double dx = x0[j][0] - x0[i][0], dy = x0[j][1] - x0[i][1], dz = x0[j][2] - x0[i][2];
+      double rs = r0[i] + r0[j];
+      w += TOUCH_WEIGHT * (dx * dx + dy * dy + dz * dz < rs * rs);
     }
+    work[row + 1] = work[row] + w;
   }
-  g_free(heavy);
+  gint64 target = MAX(1, (work[L->n_rows] + count - 1) / count), r = 0;
+  g_array_set_size(bounds, 0);
+  g_array_append_val(bounds, r);
+  for (gint64 row = 1; row <= L->n_rows; row++)
+    if (row == L->n_rows || work[row] - work[r] >= target) {
+      g_array_append_val(bounds, row);
+      r = row;
+    }
+  g_free(work);
   return bounds;
 }
 
@@ -809,7 +806,7 @@ void
 hdem_sim_chunk_pairs(HdemSim *sim)
 {
   const HdemPairList *L = &sim->nb.pairs;
-  row_chunks(L, balanced_size(L->n, pair_chunk(L)), (const double(*)[3])sim->nb.x0, sim->nb.r0,
+  row_chunks(L, chunk_count(L->n, pair_chunk(L)), (const double(*)[3])sim->nb.x0, sim->nb.r0,
              sim->work.chunks_pairs);
 }
 
@@ -967,7 +964,7 @@ cut_chunks(HdemSim *sim)
     sim->work.chunks_wall_builds = -1; /* a full rebuild renews the ball-wall list too */
   }
   if (sim->work.chunks_wall_builds != sim->nb.wall_builds) {
-    row_chunks(&sim->nb.walls, balanced_size(sim->nb.walls.n, WALL_CHUNK), NULL, NULL,
+    row_chunks(&sim->nb.walls, chunk_count(sim->nb.walls.n, WALL_CHUNK), NULL, NULL,
                sim->work.chunks_walls);
     sim->work.chunks_wall_builds = sim->nb.wall_builds;
   }
