@@ -23,7 +23,7 @@
 #include <string.h>
 
 /* number of double arrays in a batch buffer besides history */
-enum { BATCH_ARRAYS = 25 };
+enum { BATCH_ARRAYS = 31 };
 
 HdemBatchBuf *
 hdem_batch_new(const HdemModel *m)
@@ -48,6 +48,7 @@ hdem_batch_new(const HdemModel *m)
   b->mjx = NEXT, b->mjy = NEXT, b->mjz = NEXT;
   b->energy = NEXT;
   b->dissipation = NEXT;
+  for (int a = 0; a < 3; a++) bb->ti[a] = NEXT, bb->tj[a] = NEXT;
   for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f] = NEXT;
 #undef NEXT
   b->pair = bb->pair;
@@ -145,7 +146,121 @@ stiffness_flush(const HdemModel *m, HdemBatchBuf *bb, const Target *t, const Pas
   b->n = 0;
 }
 
-/* Calls the model on a full batch and moves the results into their slots. */
+/* The moments of n contact forces F about the balls' centres, into ti and
+ * tj: on i (xc - xi) x F = li n x F, on j (xc - xj) x (-F) = lj n x F, plus
+ * the model's own moments mi, mj when it has them (`own`). A loop the
+ * compiler vectorises, in batch_flush's former per-contact expressions. */
+static inline __attribute__((always_inline)) void
+lever_loop(gsize n, const gboolean own, const double *restrict nx, const double *restrict ny,
+           const double *restrict nz, const double *restrict fx, const double *restrict fy,
+           const double *restrict fz, const double *restrict li, const double *restrict lj,
+           const double *restrict mix, const double *restrict miy, const double *restrict miz,
+           const double *restrict mjx, const double *restrict mjy, const double *restrict mjz,
+           double *restrict tix, double *restrict tiy, double *restrict tiz, double *restrict tjx,
+           double *restrict tjy, double *restrict tjz)
+{
+  for (gsize c = 0; c < n; c++) {
+    double nxf0 = ny[c] * fz[c] - nz[c] * fy[c], nxf1 = nz[c] * fx[c] - nx[c] * fz[c],
+           nxf2 = nx[c] * fy[c] - ny[c] * fx[c];
+    double a0 = li[c] * nxf0, a1 = li[c] * nxf1, a2 = li[c] * nxf2;
+    double b0 = lj[c] * nxf0, b1 = lj[c] * nxf1, b2 = lj[c] * nxf2;
+    if (own) {
+      a0 += mix[c], a1 += miy[c], a2 += miz[c];
+      b0 += mjx[c], b1 += mjy[c], b2 += mjz[c];
+    }
+    tix[c] = a0, tiy[c] = a1, tiz[c] = a2;
+    tjx[c] = b0, tjy[c] = b1, tjz[c] = b2;
+  }
+}
+
+HDEM_HOT static void __attribute__((noinline)) lever_moments(HdemBatchBuf *bb, gboolean own)
+{
+  HdemContactBatch *b = &bb->b;
+  if (own)
+    lever_loop(b->n, TRUE, b->nx, b->ny, b->nz, b->fx, b->fy, b->fz, bb->li, bb->lj, b->mix, b->miy,
+               b->miz, b->mjx, b->mjy, b->mjz, bb->ti[0], bb->ti[1], bb->ti[2], bb->tj[0],
+               bb->tj[1], bb->tj[2]);
+  else
+    lever_loop(b->n, FALSE, b->nx, b->ny, b->nz, b->fx, b->fy, b->fz, bb->li, bb->lj, b->mix,
+               b->miy, b->miz, b->mjx, b->mjy, b->mjz, bb->ti[0], bb->ti[1], bb->ti[2], bb->tj[0],
+               bb->tj[1], bb->tj[2]);
+}
+
+/* The batch's histories back to their entries. */
+static inline void
+store_history(const HdemBatchBuf *bb, const Target *t)
+{
+  for (guint f = 0; f < bb->n_hist; f++) {
+    const double *col = bb->hist_cols[f];
+    for (gsize c = 0; c < bb->b.n; c++) t->hist[bb->entry[c] * t->stride + f] = col[c];
+  }
+}
+
+/* Pair entries: ball i, a row of this chunk, takes its share now; ball j
+ * too when it is a row of the chunk (j < own_end), else it gathers it from
+ * the entry's slot. */
+HDEM_HOT static void
+pair_results(HdemBalls *B, const HdemBatchBuf *bb, const Target *t, const int32_t *cross)
+{
+  const HdemContactBatch *b = &bb->b;
+  const double *tix = bb->ti[0], *tiy = bb->ti[1], *tiz = bb->ti[2];
+  const double *tjx = bb->tj[0], *tjy = bb->tj[1], *tjz = bb->tj[2];
+  double(*f)[3] = B->f, (*tq)[3] = B->t;
+  for (gsize c = 0; c < b->n; c++) {
+    gint64 k = bb->entry[c];
+    gint64 i = t->bi[k], j = t->bj[k];
+    double F0 = b->fx[c], F1 = b->fy[c], F2 = b->fz[c];
+    f[i][0] += F0, f[i][1] += F1, f[i][2] += F2;
+    tq[i][0] += tix[c], tq[i][1] += tiy[c], tq[i][2] += tiz[c];
+    if (j < t->own_end) {
+      f[j][0] -= F0, f[j][1] -= F1, f[j][2] -= F2;
+      tq[j][0] += tjx[c], tq[j][1] += tjy[c], tq[j][2] += tjz[c];
+    } else {
+      double *s = t->slots + 6 * cross[k];
+      s[0] = F0, s[1] = F1, s[2] = F2;
+      s[3] = tjx[c], s[4] = tjy[c], s[5] = tjz[c];
+    }
+  }
+}
+
+/* Wall entries: the ball takes its share now; the slot keeps the wall's. */
+static void
+wall_results(HdemBalls *B, const HdemBatchBuf *bb, const Target *t, gboolean own)
+{
+  const HdemContactBatch *b = &bb->b;
+  for (gsize c = 0; c < b->n; c++) {
+    gint64 k = bb->entry[c], i = t->bi[k];
+    double F[3] = {b->fx[c], b->fy[c], b->fz[c]};
+    double Ti[3] = {bb->ti[0][c], bb->ti[1][c], bb->ti[2][c]};
+    double Tj[3] = {bb->tj[0][c], bb->tj[1][c], bb->tj[2][c]};
+    B->f[i][0] += F[0], B->f[i][1] += F[1], B->f[i][2] += F[2];
+    B->t[i][0] += Ti[0], B->t[i][1] += Ti[1], B->t[i][2] += Ti[2];
+    double *s = t->slots + 6 * k;
+    s[0] = F[0], s[1] = F[1], s[2] = F[2];
+    /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) - li n x F + mj;
+     * wall_loads() adds the first term */
+    s[3] = Tj[0] - Ti[0] + (own ? b->mix[c] : 0.0);
+    s[4] = Tj[1] - Ti[1] + (own ? b->miy[c] : 0.0);
+    s[5] = Tj[2] - Ti[2] + (own ? b->miz[c] : 0.0);
+  }
+}
+
+/* Bonds: everything through their slots, and their break status. */
+static void
+bond_results(const HdemBatchBuf *bb, const Target *t, ForceSums *sums)
+{
+  const HdemContactBatch *b = &bb->b;
+  for (gsize c = 0; c < b->n; c++) {
+    gint64 k = bb->entry[c];
+    t->status[k] = bb->status[c];
+    if (bb->status[c]) sums->broken++;
+    double *s = t->slots + 9 * k;
+    s[0] = b->fx[c], s[1] = b->fy[c], s[2] = b->fz[c];
+    for (int a = 0; a < 3; a++) s[3 + a] = bb->ti[a][c], s[6 + a] = bb->tj[a][c];
+  }
+}
+
+/* Calls the model on a full batch and moves the results into their places. */
 static void
 batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t, ForceSums *sums,
             const Pass *pass)
@@ -171,64 +286,26 @@ batch_flush(HdemSim *sim, const HdemModel *m, HdemBatchBuf *bb, const Target *t,
   b->mix = mix, b->miy = miy, b->miz = miz, b->mjx = mjx, b->mjy = mjy, b->mjz = mjz;
   b->energy = energy;
 
-  HdemBalls *B = &sim->balls;
-  double *estore = t->kind == ENTRY_BOND ? &sums->bond_energy : &sums->energy;
-  for (gsize c = 0; c < n; c++) {
-    gint64 k = bb->entry[c];
-    for (guint f = 0; f < bb->n_hist; f++) t->hist[k * t->stride + f] = bb->hist_cols[f][c];
-    if (t->status) {
-      t->status[k] = bb->status[c];
-      if (bb->status[c]) sums->broken++;
-    }
-    double F[3] = {b->fx[c], b->fy[c], b->fz[c]};
-    double nrm[3] = {b->nx[c], b->ny[c], b->nz[c]};
-    /* n x F: the moment of F about ball i per unit lever arm */
-    double nxF[3] = {nrm[1] * F[2] - nrm[2] * F[1], nrm[2] * F[0] - nrm[0] * F[2],
-                     nrm[0] * F[1] - nrm[1] * F[0]};
-    double li = bb->li[c], lj = bb->lj[c];
-    /* moment on i: (xc - xi) x F = li n x F; on j: (xc - xj) x (-F) = lj n x F */
-    double Ti[3] = {li * nxF[0], li * nxF[1], li * nxF[2]};
-    double Tj[3] = {lj * nxF[0], lj * nxF[1], lj * nxF[2]};
-    if (moments) {
-      Ti[0] += mix[c], Ti[1] += miy[c], Ti[2] += miz[c];
-      Tj[0] += mjx[c], Tj[1] += mjy[c], Tj[2] += mjz[c];
-    }
-    if (t->kind == ENTRY_BOND) {
-      double *s = t->slots + 9 * k;
-      s[0] = F[0], s[1] = F[1], s[2] = F[2];
-      s[3] = Ti[0], s[4] = Ti[1], s[5] = Ti[2];
-      s[6] = Tj[0], s[7] = Tj[1], s[8] = Tj[2];
-    } else {
-      /* pair and wall rows belong to this chunk: ball i takes its share now */
-      gint64 i = t->bi[k];
-      B->f[i][0] += F[0], B->f[i][1] += F[1], B->f[i][2] += F[2];
-      B->t[i][0] += Ti[0], B->t[i][1] += Ti[1], B->t[i][2] += Ti[2];
-      if (t->kind == ENTRY_PAIR) {
-        gint64 j = t->bj[k];
-        if (j < t->own_end) { /* j is a row of this chunk too */
-          B->f[j][0] -= F[0], B->f[j][1] -= F[1], B->f[j][2] -= F[2];
-          B->t[j][0] += Tj[0], B->t[j][1] += Tj[1], B->t[j][2] += Tj[2];
-        } else { /* ball j gathers it */
-          double *s = t->slots + 6 * sim->work.cross_entry[k];
-          s[0] = F[0], s[1] = F[1], s[2] = F[2];
-          s[3] = Tj[0], s[4] = Tj[1], s[5] = Tj[2];
-        }
-      } else {
-        double *s = t->slots + 6 * k;
-        s[0] = F[0], s[1] = F[1], s[2] = F[2];
-        /* on the wall: (xc - pivot) x (-F) + mj = (xi - pivot) x (-F) - li n x F + mj;
-         * wall_loads() adds the first term */
-        s[3] = Tj[0] - Ti[0] + (moments ? mix[c] : 0.0);
-        s[4] = Tj[1] - Ti[1] + (moments ? miy[c] : 0.0);
-        s[5] = Tj[2] - Ti[2] + (moments ? miz[c] : 0.0);
-      }
-    }
-    if (sim->measures.want_energy) *estore += energy[c];
-    if (t->kind == ENTRY_BOND)
-      sums->bond_released += b->dissipation[c];
-    else
-      sums->dissipation += b->dissipation[c];
+  lever_moments(bb, moments);
+  store_history(bb, t);
+  if (t->kind == ENTRY_PAIR)
+    pair_results(&sim->balls, bb, t, sim->work.cross_entry);
+  else if (t->kind == ENTRY_WALL)
+    wall_results(&sim->balls, bb, t, moments);
+  else
+    bond_results(bb, t, sums);
+  /* the sums in registers, in contact order */
+  gboolean bond = t->kind == ENTRY_BOND;
+  double *estore = bond ? &sums->bond_energy : &sums->energy;
+  double *dstore = bond ? &sums->bond_released : &sums->dissipation;
+  if (sim->measures.want_energy) {
+    double e = *estore;
+    for (gsize c = 0; c < n; c++) e += energy[c];
+    *estore = e;
   }
+  double d = *dstore;
+  for (gsize c = 0; c < n; c++) d += b->dissipation[c];
+  *dstore = d;
   b->n = 0;
 }
 
@@ -275,18 +352,13 @@ ensure_slots(double **slots, gint64 *cap, gint64 need)
 }
 
 static void
-note_ratio(HdemSim *sim, ForceSums *sums, double ratio)
+note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
 {
+  double ratio = overlap / rmin;
   sums->contacts++;
   if (ratio > sums->max_ratio) sums->max_ratio = ratio;
   sums->sum_ratio += ratio;
   if (ratio > sim->solver.max_overlap_warn) sums->over++;
-}
-
-static void
-note_overlap(HdemSim *sim, ForceSums *sums, double overlap, double rmin)
-{
-  note_ratio(sim, sums, overlap / rmin);
 }
 
 /* The packed records as flat arrays of doubles, for loops the compiler
@@ -477,44 +549,58 @@ batch_geometry(HdemBatchBuf *bb, gsize at, const double *P, const double *H, con
                 bb->mass_j + at, ratio);
 }
 
-/* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches. Two
- * passes over each sweep of entries: the first only tests which pairs touch,
- * without a branch, so the loads of the partners' records overlap instead of
- * waiting behind a mispredicted jump; the second looks up each touching
- * pair's model and hands runs of pairs of one model to batch_geometry, in
- * entry order. */
+/* Whether each of n list entries (balls li[c], lj[c]) touches, as 0 or 1:
+ * one loop of gathers without a branch, which the compiler vectorises. */
+HDEM_HOT static void __attribute__((noinline))
+pair_hits(const double *restrict P, const int32_t *restrict li, const int32_t *restrict lj, gsize n,
+          int64_t *restrict hit)
+{
+  for (gsize c = 0; c < n; c++) {
+    int32_t i = li[c], j = lj[c];
+    double dx = P[HOT_POS * j] - P[HOT_POS * i], dy = P[HOT_POS * j + 1] - P[HOT_POS * i + 1],
+           dz = P[HOT_POS * j + 2] - P[HOT_POS * i + 2];
+    double rs = P[HOT_POS * i + 3] + P[HOT_POS * j + 3];
+    hit[c] = dx * dx + dy * dy + dz * dz < rs * rs;
+  }
+}
+
+/* Ball-ball entries of rows r0 .. r1-1, with thread tid's batches, a sweep
+ * of entries at a time: which pairs touch (pair_hits), the model of each
+ * touching pair, and runs of pairs of one model to batch_geometry, in entry
+ * order. */
 HDEM_HOT static void
 pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
 {
-  const HdemHotPos *pos = sim->work.hot_pos;
   const HdemHot *hot = sim->work.hot;
-  const double *P = (const double *)pos, *H = (const double *)hot;
+  const double *P = (const double *)sim->work.hot_pos, *H = (const double *)hot;
   gboolean clumps = sim->clumps.n > 0;
+  /* one material: every pair is material 0's with itself, no records to read */
+  gboolean one_material = sim->model_tables.n_materials == 1;
   HdemPairList *L = &sim->nb.pairs;
   Target t = pair_target(sim);
   t.own_end = r1;
   const HdemModelTables *tables = &sim->model_tables;
   if (!pass->stiffness) init_rows(sim, r0, r1);
-  gint64 touch[SWEEP], gone[SWEEP];
+  gint64 touch[SWEEP], gone[SWEEP], hit[SWEEP];
   int32_t ti[SWEEP], tj[SWEEP], tpair[SWEEP]; /* the balls and material pair of touch[] */
   gint16 tmodel[SWEEP];
   double ratio[SWEEP];
+  /* the overlap statistics in registers, in entry order (sums->... is memory) */
+  gint64 contacts = 0, over = 0;
+  double max_ratio = sums->max_ratio, sum_ratio = sums->sum_ratio,
+         warn = sim->solver.max_overlap_warn;
   for (gint64 k0 = L->start[r0]; k0 < L->start[r1]; k0 += SWEEP) {
     gint64 k1 = MIN(k0 + SWEEP, L->start[r1]);
     gsize nt = 0, ng = 0;
+    pair_hits(P, L->i + k0, L->j + k0, (gsize)(k1 - k0), hit);
     for (gint64 k = k0; k < k1; k++) {
-      /* the partners are scattered in memory: fetch a few entries ahead */
-      if (k + 16 < L->n) __builtin_prefetch(&pos[L->j[k + 16]]);
       int32_t i = L->i[k], j = L->j[k];
-      const HdemHotPos *a = &pos[i], *b = &pos[j];
-      __builtin_prefetch(&hot[j]); /* the second pass reads it if they touch */
-      double dx = b->x[0] - a->x[0], dy = b->x[1] - a->x[1], dz = b->x[2] - a->x[2];
-      double rs = a->r + b->r;
-      gboolean hit = dx * dx + dy * dy + dz * dz < rs * rs;
+      gboolean h = (gboolean)hit[k - k0];
+      __builtin_prefetch(&hot[j]); /* read next if they touch */
       /* members of one clump do not interact */
-      if (clumps) hit &= !(hot[i].clump >= 0 && hot[i].clump == hot[j].clump);
-      touch[nt] = k, ti[nt] = i, tj[nt] = j, nt += hit;
-      gone[ng] = k, ng += (!hit) & L->touching[k];
+      if (clumps) h &= !(hot[i].clump >= 0 && hot[i].clump == hot[j].clump);
+      touch[nt] = k, ti[nt] = i, tj[nt] = j, nt += h;
+      gone[ng] = k, ng += (!h) & L->touching[k];
     }
     if (!pass->stiffness)
       for (gsize c = 0; c < ng; c++) {
@@ -525,14 +611,14 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
     /* the model of each touching pair; those no model takes drop out */
     gsize nk = 0;
     for (gsize c = 0; c < nt; c++) {
-      const HdemHot *a = &hot[ti[c]], *b = &hot[tj[c]];
-      gint32 pair;
-      gint16 model = hdem_models_ball(tables, a->material, b->material, &pair);
+      gint32 pair, ma = 0, mb = 0;
+      if (!one_material) ma = hot[ti[c]].material, mb = hot[tj[c]].material;
+      gint16 model = hdem_models_ball(tables, ma, mb, &pair);
       if (model < 0) {
         if (model == HDEM_MODEL_NONE) continue; /* passing through, as asked */
         sums->unmodelled = TRUE;
-        sums->unmodelled_a = a->material;
-        sums->unmodelled_b = b->material;
+        sums->unmodelled_a = ma;
+        sums->unmodelled_b = mb;
         continue;
       }
       if (!pass->stiffness) L->touching[touch[c]] = 1;
@@ -548,21 +634,30 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       }
       batch_geometry(bb, at, P, H, ti + c0, tj + c0, c1 - c0, ratio);
       for (gsize c = c0; c < c1; c++) {
-        gsize s = at + (c - c0);
-        gint64 k = touch[c];
-        bb->entry[s] = k;
-        bb->pair[s] = tpair[c];
-        for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][s] = L->hist[k * L->n_hist + f];
-        if (!pass->stiffness) {
-          note_ratio(sim, sums, ratio[c - c0]);
-          sums->pair_contacts++;
-        }
+        bb->entry[at + (c - c0)] = touch[c];
+        bb->pair[at + (c - c0)] = tpair[c];
       }
+      for (gsize c = c0; c < c1; c++)
+        for (guint f = 0; f < L->n_hist; f++)
+          bb->hist_cols[f][at + (c - c0)] = L->hist[touch[c] * L->n_hist + f];
+      if (!pass->stiffness)
+        for (gsize c = 0; c < c1 - c0; c++) {
+          double r = ratio[c];
+          contacts++;
+          if (r > max_ratio) max_ratio = r;
+          sum_ratio += r;
+          over += r > warn;
+        }
       bb->b.n = at + (c1 - c0);
       if (bb->b.n == HDEM_BATCH)
         batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
     }
   }
+  sums->contacts += contacts;
+  sums->pair_contacts += contacts;
+  sums->over += over;
+  sums->max_ratio = max_ratio;
+  sums->sum_ratio = sum_ratio;
   flush_all(sim, tid, 0, sim->n_contact_models, &t, sums, pass);
 }
 

@@ -44,33 +44,27 @@ hdem_neighbor_clear(HdemNeighbor *nb)
   memset(nb, 0, sizeof *nb);
 }
 
-/* The largest distance a ball has moved from `from` plus the growth of its
- * radius beyond `r0` (m). Blocks of balls: the distances in a loop the
- * compiler vectorises (square roots four or eight at a time), their
- * maximum in a plain one. */
-enum { MOVED_BLOCK = 512 };
-
-HDEM_HOT static double
-max_moved(const HdemBalls *b, const double (*from)[3], const double *r0, int threads)
+/* Whether some ball's distance from `from` plus the growth of its radius
+ * beyond `r0`, plus `add`, exceeds `limit` (m). A test rather than the
+ * largest distance: the same answer (addition rounds monotonically), in one
+ * loop the compiler vectorises, whereas the maximum of doubles (NaN rules)
+ * stays a scalar chain; it had taken 60 % of this function's time. */
+HDEM_HOT static gboolean
+moved_beyond(const HdemBalls *b, const double (*from)[3], const double *r0, double add,
+             double limit, int threads)
 {
-  double m = 0.0;
-  gint64 blocks = (b->n + MOVED_BLOCK - 1) / MOVED_BLOCK;
-#pragma omp parallel for schedule(static) reduction(max                                            \
-                                                    : m)                                           \
+  const double(*x)[3] = b->x;
+  const double *r = b->radius;
+  int beyond = 0;
+#pragma omp parallel for schedule(static) reduction(|                                              \
+                                                    : beyond)                                      \
     num_threads(threads) if (threads > 1 && b->n > 4096)
-  for (gint64 k = 0; k < blocks; k++) {
-    double d[MOVED_BLOCK];
-    gint64 lo = k * MOVED_BLOCK, n = MIN(MOVED_BLOCK, b->n - lo);
-    const double(*x)[3] = b->x + lo, (*x0)[3] = from + lo;
-    const double *r = b->radius + lo, *rr = r0 + lo;
-    for (gint64 c = 0; c < n; c++) {
-      double grown = MAX(0.0, r[c] - rr[c]);
-      double dx = x[c][0] - x0[c][0], dy = x[c][1] - x0[c][1], dz = x[c][2] - x0[c][2];
-      d[c] = sqrt(dx * dx + dy * dy + dz * dz) + grown;
-    }
-    for (gint64 c = 0; c < n; c++) m = MAX(m, d[c]);
+  for (gint64 c = 0; c < b->n; c++) {
+    double grown = MAX(0.0, r[c] - r0[c]);
+    double dx = x[c][0] - from[c][0], dy = x[c][1] - from[c][1], dz = x[c][2] - from[c][2];
+    beyond |= sqrt(dx * dx + dy * dy + dz * dz) + grown + add > limit;
   }
-  return m;
+  return beyond != 0;
 }
 
 HdemRebuild
@@ -82,10 +76,10 @@ hdem_neighbor_needs_rebuild(const HdemNeighbor *nb, const HdemBalls *b, const Hd
   double moved = 0.0; /* m: the largest body displacement since the ball-wall build */
   for (guint k = 0; k < w->bodies->len; k++)
     moved = MAX(moved, hdem_walls_body(w, (gint32)k)->moved);
-  if (2.0 * max_moved(b, nb->x0, nb->r0, nb->threads) > nb->skin) return HDEM_REBUILD_ALL;
+  if (moved_beyond(b, nb->x0, nb->r0, 0.0, 0.5 * nb->skin, nb->threads)) return HDEM_REBUILD_ALL;
   if (moved == 0.0) return HDEM_REBUILD_NONE;
-  return max_moved(b, nb->xw, nb->r0, nb->threads) + moved > nb->skin ? HDEM_REBUILD_WALLS
-                                                                      : HDEM_REBUILD_NONE;
+  return moved_beyond(b, nb->xw, nb->r0, moved, nb->skin, nb->threads) ? HDEM_REBUILD_WALLS
+                                                                       : HDEM_REBUILD_NONE;
 }
 
 /* Rows are sorted: a binary search. */

@@ -87,7 +87,8 @@ typedef struct {
   double lj[HDEM_BATCH];    /* lever arm from ball j (0 for walls) (m) */
   double *store;            /* all double arrays of `b`, contiguous */
   double *nx, *ny, *nz, *overlap, *vx, *vy, *vz, *wx, *wy, *wz, *ri, *rj, *mass_i,
-      *mass_j; /* writable views of b's inputs (same arrays) */
+      *mass_j;           /* writable views of b's inputs (same arrays) */
+  double *ti[3], *tj[3]; /* the moments on i and j about their centres (N m), after compute */
   int32_t pair[HDEM_BATCH];
   int32_t status[HDEM_BATCH];
   double *hist_cols[HDEM_MAX_HISTORY];
