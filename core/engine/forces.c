@@ -209,11 +209,6 @@ pair_results(HdemBalls *B, const HdemBatchBuf *bb, const Target *t, const int32_
   for (gsize c = 0; c < b->n; c++) {
     gint64 k = bb->entry[c];
     gint64 i = t->bi[k], j = t->bj[k];
-    if (c + 8 < b->n) {
-      gint64 q = t->bj[bb->entry[c + 8]];
-      __builtin_prefetch(f[q], 1);
-      __builtin_prefetch(tq[q], 1);
-    }
     double F0 = b->fx[c], F1 = b->fy[c], F2 = b->fz[c];
     f[i][0] += F0, f[i][1] += F1, f[i][2] += F2;
     tq[i][0] += tix[c], tq[i][1] += tiy[c], tq[i][2] += tiz[c];
@@ -576,12 +571,8 @@ pair_hits(const double *restrict P, const int32_t *restrict li, const int32_t *r
 HDEM_HOT static void
 pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const Pass *pass)
 {
-  const HdemHotPos *pos = sim->work.hot_pos;
   const HdemHot *hot = sim->work.hot;
-  /* records beyond a core's own cache (1 MiB on the EPYC of docs/performance.md):
-   * prefetching the partners' positions gains 3 % at 100k balls and costs 2 % at 10k */
-  gboolean prefetch = (gsize)sim->balls.n * (sizeof(HdemHotPos) + sizeof(HdemHot)) > (1u << 20);
-  const double *P = (const double *)pos, *H = (const double *)hot;
+  const double *P = (const double *)sim->work.hot_pos, *H = (const double *)hot;
   gboolean clumps = sim->clumps.n > 0;
   /* one material: every pair is material 0's with itself, no records to read */
   gboolean one_material = sim->model_tables.n_materials == 1;
@@ -601,9 +592,6 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
   for (gint64 k0 = L->start[r0]; k0 < L->start[r1]; k0 += SWEEP) {
     gint64 k1 = MIN(k0 + SWEEP, L->start[r1]);
     gsize nt = 0, ng = 0;
-    /* the next sweep's partners are scattered in memory: fetch them now */
-    for (gint64 k = k1; prefetch && k < MIN(k1 + SWEEP, L->n); k++)
-      __builtin_prefetch(&pos[L->j[k]]);
     pair_hits(P, L->i + k0, L->j + k0, (gsize)(k1 - k0), hit);
     for (gint64 k = k0; k < k1; k++) {
       int32_t i = L->i[k], j = L->j[k];
