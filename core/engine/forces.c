@@ -574,12 +574,17 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
   const HdemHot *hot = sim->work.hot;
   const double *P = (const double *)sim->work.hot_pos, *H = (const double *)hot;
   gboolean clumps = sim->clumps.n > 0;
-  /* one material: every pair is material 0's with itself, no records to read */
-  gboolean one_material = sim->model_tables.n_materials == 1;
+  const HdemModelTables *tables = &sim->model_tables;
+  /* one material: every pair is material 0's with itself, so no records to
+   * read for it, and when a model takes that pair (`uniform`) every touching
+   * pair goes to it */
+  gboolean one_material = tables->n_materials == 1;
+  gint32 upair = -1;
+  gint16 umodel = one_material ? hdem_models_ball(tables, 0, 0, &upair) : -1;
+  gboolean uniform = umodel >= 0;
   HdemPairList *L = &sim->nb.pairs;
   Target t = pair_target(sim);
   t.own_end = r1;
-  const HdemModelTables *tables = &sim->model_tables;
   if (!pass->stiffness) init_rows(sim, r0, r1);
   gint64 touch[SWEEP], gone[SWEEP], hit[SWEEP];
   int32_t ti[SWEEP], tj[SWEEP], tpair[SWEEP]; /* the balls and material pair of touch[] */
@@ -610,7 +615,12 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
       }
     /* the model of each touching pair; those no model takes drop out */
     gsize nk = 0;
-    for (gsize c = 0; c < nt; c++) {
+    if (uniform) {
+      nk = nt;
+      if (!pass->stiffness)
+        for (gsize c = 0; c < nt; c++) L->touching[touch[c]] = 1;
+    }
+    for (gsize c = 0; !uniform && c < nt; c++) {
       gint32 pair, ma = 0, mb = 0;
       if (!one_material) ma = hot[ti[c]].material, mb = hot[tj[c]].material;
       gint16 model = hdem_models_ball(tables, ma, mb, &pair);
@@ -627,15 +637,18 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
     }
     /* runs of one model that fit in its batch */
     for (gsize c0 = 0, c1; c0 < nk; c0 = c1) {
-      gint16 model = tmodel[c0];
+      gint16 model = uniform ? umodel : tmodel[c0];
       HdemBatchBuf *bb = thread_batch(sim, tid, model);
       gsize at = bb->b.n, room = HDEM_BATCH - at;
-      for (c1 = c0 + 1; c1 < nk && c1 - c0 < room && tmodel[c1] == model; c1++) {
-      }
+      if (uniform)
+        c1 = MIN(nk, c0 + room);
+      else
+        for (c1 = c0 + 1; c1 < nk && c1 - c0 < room && tmodel[c1] == model; c1++) {
+        }
       batch_geometry(bb, at, P, H, ti + c0, tj + c0, c1 - c0, ratio);
       for (gsize c = c0; c < c1; c++) {
         bb->entry[at + (c - c0)] = touch[c];
-        bb->pair[at + (c - c0)] = tpair[c];
+        bb->pair[at + (c - c0)] = uniform ? upair : tpair[c];
       }
       for (gsize c = c0; c < c1; c++)
         for (guint f = 0; f < L->n_hist; f++)
