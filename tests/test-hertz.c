@@ -557,6 +557,65 @@ test_rolling_friction_without_law(void)
   g_error_free(e);
 }
 
+/* 9. Two ball-ball models whose histories differ in length: the shear
+ * spring alone (a-a) and the shear spring with the rolling law's fields
+ * (b-b). The pair list keeps as many values as the longer; each model must
+ * read and write only its own. An oblique impact of each pair (spinning
+ * balls, so the rolling fields are loaded) must then go exactly, bit for
+ * bit, as the same pair alone. */
+static HdemSim *
+mixed_history_sim(gboolean with_a, gboolean with_b)
+{
+  const char *pair_a = "{position: [0, 0, 0], radius: 1 mm, material: a, velocity: [0.25, 0.05, 0],"
+                       " angular_velocity: [0, 0, 20]},"
+                       " {position: [0.0021, 0, 0], radius: 1 mm, material: a,"
+                       " velocity: [-0.25, -0.05, 0]}";
+  const char *pair_b =
+      "{position: [0, 0.01, 0], radius: 1 mm, material: b, velocity: [0.25, 0, 0.04],"
+      " angular_velocity: [0, 30, 0]},"
+      " {position: [0.0021, 0.01, 0], radius: 1 mm, material: b,"
+      " velocity: [-0.25, 0, -0.04]}";
+  char *yaml = g_strdup_printf(
+      "hempdem: 1\n"
+      "materials: {a: " MAT_A ", b: " MAT_A "}\n"
+      "contacts: [{between: [a, a], model: hertz_mindlin},\n"
+      "           {between: [b, b], model: hertz_mindlin, params: {rolling: epsd,"
+      " rolling_friction: 0.2}}]\n"
+      "solver: {timestep: 1e-6 s, duration: 1 s}\n"
+      "machine: {plugin: scene, params: {balls: [%s%s%s]}}\n",
+      0.5, 0.5, with_a ? pair_a : "", with_a && with_b ? ", " : "", with_b ? pair_b : "");
+  HdemSim *sim = test_sim(yaml);
+  g_free(yaml);
+  return sim;
+}
+
+static void
+test_mixed_history(void)
+{
+  HdemSim *both = mixed_history_sim(TRUE, TRUE), *a = mixed_history_sim(TRUE, FALSE),
+          *b = mixed_history_sim(FALSE, TRUE);
+  g_assert_cmpuint(both->nb.pairs.n_hist, >, 3); /* the rolling law's fields are kept */
+  gint64 touching = 0;
+  for (int s = 0; s < 600; s++) {
+    test_step(both, 1), test_step(a, 1), test_step(b, 1);
+    touching += both->stats.pair_contacts == 2;
+  }
+  g_test_message("both pairs in contact for %" G_GINT64_FORMAT " of 600 steps", touching);
+  g_assert_cmpint(touching, >, 100);
+  for (int k = 0; k < 4; k++) { /* ball ids: a's 0, 1 then b's 2, 3 in `both` */
+    HdemSim *alone = k < 2 ? a : b;
+    gint64 i = hdem_sim_ball_index(both, k), j = hdem_sim_ball_index(alone, k % 2);
+    g_assert_cmpmem(both->balls.x[i], sizeof(double[3]), alone->balls.x[j], sizeof(double[3]));
+    g_assert_cmpmem(both->balls.v[i], sizeof(double[3]), alone->balls.v[j], sizeof(double[3]));
+    g_assert_cmpmem(both->balls.w[i], sizeof(double[3]), alone->balls.w[j], sizeof(double[3]));
+  }
+  /* the impacts did something: the spins changed through the contacts */
+  g_assert_cmpfloat(fabs(b->balls.w[hdem_sim_ball_index(b, 1)][1]), >, 1.0);
+  hdem_sim_free(both);
+  hdem_sim_free(a);
+  hdem_sim_free(b);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -571,5 +630,6 @@ main(int argc, char **argv)
   g_test_add_func("/hertz/missing-modulus", test_missing_modulus);
   g_test_add_func("/hertz/rolling", test_rolling);
   g_test_add_func("/hertz/rolling-friction-without-law", test_rolling_friction_without_law);
+  g_test_add_func("/hertz/mixed-history", test_mixed_history);
   return g_test_run();
 }

@@ -650,8 +650,9 @@ pairs_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
         bb->entry[at + (c - c0)] = touch[c];
         bb->pair[at + (c - c0)] = uniform ? upair : tpair[c];
       }
+      /* the model's history values of each (the list keeps as many as the model with the most) */
       for (gsize c = c0; c < c1; c++)
-        for (guint f = 0; f < L->n_hist; f++)
+        for (guint f = 0; f < bb->n_hist; f++)
           bb->hist_cols[f][at + (c - c0)] = L->hist[touch[c] * L->n_hist + f];
       if (!pass->stiffness)
         for (gsize c = 0; c < c1 - c0; c++) {
