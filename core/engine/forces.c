@@ -436,26 +436,6 @@ batch_push(HdemBatchBuf *bb, const Target *t, gint64 k, int32_t pair, const doub
   for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][c] = t ? t->hist[k * t->stride + f] : 0.0;
 }
 
-/* Geometry of balls a and b (radii ri, rj) at centre distance d along unit
- * n (a -> b): overlap, lever arms and relative velocities at the contact
- * point. */
-static inline void
-pair_kinematics(const HdemHot *a, const HdemHot *b, double ri, double rj, const double n[3],
-                double d, double *overlap, double *li, double *lj, double v[3], double w[3])
-{
-  *overlap = ri + rj - d;
-  *li = ri - 0.5 * *overlap;
-  *lj = rj - 0.5 * *overlap;
-  const double *wi = a->w, *wj = b->w;
-  /* v_rel = vi - vj + li (wi x n) + lj (wj x n) */
-  double wsx = *li * wi[0] + *lj * wj[0], wsy = *li * wi[1] + *lj * wj[1],
-         wsz = *li * wi[2] + *lj * wj[2];
-  v[0] = a->v[0] - b->v[0] + wsy * n[2] - wsz * n[1];
-  v[1] = a->v[1] - b->v[1] + wsz * n[0] - wsx * n[2];
-  v[2] = a->v[2] - b->v[2] + wsx * n[1] - wsy * n[0];
-  w[0] = wi[0] - wj[0], w[1] = wi[1] - wj[1], w[2] = wi[2] - wj[2];
-}
-
 /* The batch buffer of model m for thread tid. */
 static inline HdemBatchBuf *
 thread_batch(const HdemSim *sim, int tid, gint16 m)
@@ -493,9 +473,8 @@ enum { SWEEP = 256 };
  * from slot `at` on, and their overlap / smaller radius into ratio[]: one
  * loop without branches over the flat records, which the compiler
  * vectorises (gathers, and the square roots and divisions four or eight at
- * a time instead of one long dependency chain per pair). The expressions
- * are pair_kinematics's, operation for operation, so the values are the
- * same bits. Ball indices are int32 as in the lists, and HOT i fits in an
+ * a time instead of one long dependency chain per pair). The bonds' geometry
+ * goes through it too. Ball indices are int32 as in the lists, and HOT i fits in an
  * int (pack_balls refuses more than G_MAXINT32 / HOT balls). */
 HDEM_HOT static void __attribute__((noinline))
 pair_geometry(const double *restrict P, const double *restrict H, const int32_t *restrict ti,
@@ -795,25 +774,26 @@ walls_phase(HdemSim *sim, gint64 r0, gint64 r1, int tid, ForceSums *sums, const 
 HDEM_HOT static void
 bonds_phase(HdemSim *sim, gint64 k0, gint64 k1, int tid, ForceSums *sums, const Pass *pass)
 {
-  HdemBalls *B = &sim->balls;
+  const double *P = (const double *)sim->work.hot_pos, *H = (const double *)sim->work.hot;
   HdemBonds *Bd = &sim->bonds;
   const Target t = bond_target(sim);
-  for (gint64 k = k0; k < k1; k++) {
-    gint64 i = Bd->i[k], j = Bd->j[k];
-    double dx = B->x[j][0] - B->x[i][0];
-    double dy = B->x[j][1] - B->x[i][1];
-    double dz = B->x[j][2] - B->x[i][2];
-    double d = sqrt(dx * dx + dy * dy + dz * dz);
-    double inv = d > 0.0 ? 1.0 / d : 0.0;
-    double n[3] = {dx * inv, dy * inv, dz * inv};
-    if (d == 0.0) n[2] = 1.0;
-    double overlap, li, lj, v[3], w[3];
-    pair_kinematics(&sim->work.hot[i], &sim->work.hot[j], B->radius[i], B->radius[j], n, d,
-                    &overlap, &li, &lj, v, w);
-    gint16 model = Bd->type[k];
+  double ratio[HDEM_BATCH]; /* pair_geometry's overlap ratios, of no use for bonds */
+  /* runs of bonds of one model that fit in its batch, through the pairs' geometry */
+  for (gint64 c0 = k0, c1; c0 < k1; c0 = c1) {
+    gint16 model = Bd->type[c0];
     HdemBatchBuf *bb = thread_batch(sim, tid, model);
-    batch_push(bb, &t, k, 0, n, overlap, v, w, B->radius[i], B->radius[j], sim->work.hot[i].m,
-               sim->work.hot[j].m, li, lj);
+    gsize at = bb->b.n, room = HDEM_BATCH - at;
+    for (c1 = c0 + 1; c1 < k1 && (gsize)(c1 - c0) < room && Bd->type[c1] == model; c1++) {
+    }
+    gsize n = (gsize)(c1 - c0);
+    batch_geometry(bb, at, P, H, Bd->i + c0, Bd->j + c0, n, ratio);
+    for (gsize c = 0; c < n; c++) {
+      gint64 k = c0 + (gint64)c;
+      bb->entry[at + c] = k;
+      bb->pair[at + c] = 0;
+      for (guint f = 0; f < bb->n_hist; f++) bb->hist_cols[f][at + c] = t.hist[k * t.stride + f];
+    }
+    bb->b.n = at + n;
     if (bb->b.n == HDEM_BATCH)
       batch_flush(sim, g_ptr_array_index(sim->models, model), bb, &t, sums, pass);
   }
